@@ -1,0 +1,1 @@
+regolith_module(regolith_sim_motion DEPS regolith_terrain)

@@ -1,0 +1,35 @@
+#pragma once
+// Pinhole camera and the rectified stereo rig on the rover mast. DESIGN.md §4 sim/.
+#include <Eigen/Geometry>
+#include <string>
+
+namespace regolith::sim {
+
+struct PinholeCamera {
+  int width = 688;       ///< [px]
+  int height = 512;      ///< [px]
+  double fx = 580.0;     ///< [px]
+  double fy = 580.0;     ///< [px]
+  double cx = 343.5;     ///< [px]
+  double cy = 255.5;     ///< [px]
+  double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0;  ///< radial-tangential distortion [-]
+  bool HasDistortion() const { return k1 != 0.0 || k2 != 0.0 || p1 != 0.0 || p2 != 0.0; }
+};
+
+struct StereoRigConfig {
+  int width = 688;             ///< [px]
+  int height = 512;            ///< [px]
+  double fx = 580.0;           ///< focal length [px] (fy = fx)
+  double baseline_m = 0.09;    ///< left-right camera distance [m]
+  double mast_m = 1.0;         ///< height of the left camera above the body origin [m]
+  double tilt_rad = 0.349066;  ///< downward tilt of the optical axis [rad] (20°)
+  double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0;  ///< optional distortion (applied when rendering)
+  bool IsValid(std::string* why) const;
+  PinholeCamera Camera() const;  ///< cx, cy at the image centre
+  /// Body (x forward, y left, z up) -> left camera (OpenCV: x right, y down, z forward).
+  Eigen::Isometry3d T_body_left() const;
+  /// Left camera -> right camera: p_right = T_right_left * p_left, translation (-baseline, 0, 0).
+  Eigen::Isometry3d T_right_left() const;
+};
+
+}  // namespace regolith::sim

@@ -1,0 +1,1 @@
+regolith_module(regolith_slam_io DEPS regolith_slam_common yaml-cpp)

@@ -1,0 +1,1 @@
+regolith_module(regolith_slam_loop DEPS regolith_slam_submap regolith_slam_backend)

@@ -1,0 +1,1 @@
+regolith_module(regolith_slam_metrics DEPS regolith_slam_common)

@@ -1,0 +1,1 @@
+regolith_module(regolith_slam_pipeline DEPS regolith_slam_loop regolith_slam_submap regolith_slam_backend regolith_slam_io regolith_slam_metrics)

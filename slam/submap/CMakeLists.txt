@@ -1,0 +1,1 @@
+regolith_module(regolith_slam_submap DEPS regolith_slam_frontend)

@@ -1,0 +1,96 @@
+#pragma once
+// Procedural planetary terrain: heightfield (fBm + craters), rock prototypes instanced over it,
+// a continuous albedo field, and per-preset surface properties. DESIGN.md §4 terrain/.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "terrain/albedo.h"
+#include "terrain/heightfield.h"
+#include "terrain/mesh.h"
+
+namespace regolith::terrain {
+
+enum class Preset { kLab, kEtna, kLunar, kMars };
+/// "lab" | "etna" | "lunar" | "mars"; throws std::invalid_argument naming the value otherwise.
+Preset ParsePreset(const std::string& name);
+std::string PresetName(Preset preset);
+
+struct CraterConfig {
+  bool enabled = false;
+  double sfd_c = 0.0794;          ///< N(>D) = c·D^-b per m² (lunar equilibrium c = 10^-1.1) [-]
+  double sfd_b = 2.0;             ///< size-frequency slope [-]
+  double min_diameter_m = 0.3;    ///< smallest crater generated [m]
+  double max_diameter_m = 12.0;   ///< largest crater generated [m]
+  double depth_ratio = 0.15;      ///< depth / diameter of a fresh simple crater [-]
+  double rim_ratio = 0.036;       ///< rim height / diameter [-]
+};
+
+struct RockConfig {
+  bool enabled = true;
+  double k = 0.05;                ///< Golombek total fractional area covered by rocks [-]
+  bool lunar_q = false;           ///< q = 0.5648 + 0.01285/k (Moon) instead of 1.79 + 0.152/k (Mars)
+  double min_diameter_m = 0.05;   ///< smallest rock generated [m]
+  double max_diameter_m = 1.5;    ///< largest rock generated [m]
+  int prototypes = 8;             ///< distinct rock meshes, instanced many times [-]
+  double burial = 0.3;            ///< fraction of rock height below ground [-]
+  double flattening = 0.6;        ///< height / diameter [-]
+  float albedo_mean = 0.10;       ///< mean rock albedo [0..1]
+  float albedo_spread = 0.03;     ///< per-rock albedo standard deviation [-]
+};
+
+struct TerrainConfig {
+  Preset preset = Preset::kEtna;
+  uint64_t seed = 42;
+  double size_m = 40.0;           ///< side of the square terrain, centred on the origin [m]
+  double resolution_m = 0.02;     ///< heightfield spacing [m]
+  double relief_m = 0.4;          ///< fBm amplitude (standard deviation of height) [m]
+  double relief_wavelength_m = 12.0;  ///< wavelength of the coarsest fBm octave [m]
+  double roughness = 0.5;         ///< fBm gain per octave [-]
+  CraterConfig craters;
+  RockConfig rocks;
+  AlbedoConfig albedo;
+  double sky_ambient = 0.05;      ///< sky irradiance relative to the sun's [-] (0 on the Moon)
+  bool IsValid(std::string* why) const;
+};
+
+/// Preset defaults (the preset's look) with size and seed applied.
+TerrainConfig MakePresetConfig(Preset preset, uint64_t seed, double size_m);
+
+struct Crater {
+  Eigen::Vector2d center;  ///< world x, y [m]
+  double diameter_m;
+};
+
+enum class SurfaceId : uint8_t { kGround = 1, kRock = 2, kWall = 3 };
+
+struct RockInstance {
+  int prototype = 0;              ///< index into Terrain::rock_prototypes
+  Eigen::Affine3f T_world_rock;   ///< placement incl. scale (prototype is unit diameter)
+  Eigen::Vector3d center_world;   ///< base centre on the ground [m]
+  double diameter_m = 0.0;
+  float albedo = 0.1f;            ///< this rock's mean albedo
+};
+
+struct Terrain {
+  TerrainConfig config;
+  Heightfield height;
+  std::vector<Crater> craters;
+  std::vector<Mesh> rock_prototypes;  ///< unit-diameter meshes centred on their base
+  std::vector<RockInstance> rocks;
+  Mesh walls;                          ///< static extra geometry (lab walls), world frame; may be empty
+  AlbedoField albedo;
+  float wall_albedo = 0.6f;
+
+  /// Height of the heightfield (not the rocks) under world (x, y) [m].
+  double GroundHeight(double x, double y) const { return height.HeightAt(x, y); }
+};
+
+/// Generates the terrain. Throws std::invalid_argument (naming the field) for invalid config.
+Terrain Generate(const TerrainConfig& config);
+
+/// The heightfield as a triangle mesh (two triangles per cell), world frame.
+Mesh HeightfieldMesh(const Heightfield& height);
+
+}  // namespace regolith::terrain

@@ -1,0 +1,5 @@
+add_subdirectory(terrain)
+add_subdirectory(sim)
+add_subdirectory(slam)
+add_subdirectory(harness)
+add_subdirectory(scenarios)

@@ -1,0 +1,1 @@
+regolith_test(test_harness LABEL unit DEPS regolith_scenarios)

@@ -1,0 +1,3 @@
+add_subdirectory(render)
+add_subdirectory(motion)
+add_subdirectory(export)

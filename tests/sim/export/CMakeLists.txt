@@ -1,0 +1,1 @@
+regolith_test(test_sim_export LABEL unit DEPS regolith_sim_export regolith_slam_io)

@@ -1,0 +1,3 @@
+foreach(dir common io frontend submap backend loop pipeline)
+  add_subdirectory(${dir})
+endforeach()

@@ -1,0 +1,1 @@
+regolith_test(test_terrain LABEL unit DEPS regolith_terrain)

@@ -1,0 +1,47 @@
+#pragma once
+// Self-registering subcommands of the `regolith` CLI. Each cmd_*.cpp defines one:
+//
+//   static const regolith::tools::CommandRegistrar kTerrain{"terrain", "Generate a terrain",
+//       [](CLI::App& sub) { /* add options */ return [=] { /* run; return exit code */ }; }};
+//
+// Errors: throw std::exception; main prints "regolith <cmd>: error: <what>" and exits 1.
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace regolith::tools {
+
+using RunFn = std::function<int()>;
+using SetupFn = std::function<RunFn(CLI::App& sub)>;
+
+struct CommandSpec {
+  std::string name;
+  std::string description;
+  SetupFn setup;
+};
+
+std::vector<CommandSpec>& Commands();
+
+struct CommandRegistrar {
+  CommandRegistrar(std::string name, std::string description, SetupFn setup) {
+    Commands().push_back({std::move(name), std::move(description), std::move(setup)});
+  }
+};
+
+/// A one-line progress bar on stderr ("label [#####.....] 42/100"), silent when not a TTY
+/// except for the final line.
+class Progress {
+ public:
+  Progress(std::string label, int64_t total);
+  void Update(int64_t done);
+  void Finish();
+
+ private:
+  std::string label_;
+  int64_t total_;
+  int last_percent_ = -1;
+  bool tty_;
+};
+
+}  // namespace regolith::tools

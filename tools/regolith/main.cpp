@@ -1,0 +1,68 @@
+// The `regolith` command line: one executable, one subcommand per cmd_*.cpp.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <map>
+
+#include "tools/regolith/command.h"
+
+namespace regolith::tools {
+
+std::vector<CommandSpec>& Commands() {
+  static std::vector<CommandSpec> commands;
+  return commands;
+}
+
+Progress::Progress(std::string label, int64_t total)
+    : label_(std::move(label)), total_(std::max<int64_t>(total, 1)), tty_(isatty(2) != 0) {}
+
+void Progress::Update(int64_t done) {
+  const int percent = static_cast<int>(100 * std::min(done, total_) / total_);
+  if (percent == last_percent_) return;
+  last_percent_ = percent;
+  if (!tty_) return;
+  const int width = 30, filled = percent * width / 100;
+  std::fprintf(stderr, "\r%s [%s%s] %lld/%lld", label_.c_str(), std::string(filled, '#').c_str(),
+               std::string(width - filled, '.').c_str(), static_cast<long long>(done),
+               static_cast<long long>(total_));
+  std::fflush(stderr);
+}
+
+void Progress::Finish() {
+  if (tty_) std::fprintf(stderr, "\r\033[K");
+  std::fprintf(stderr, "%s: done (%lld)\n", label_.c_str(), static_cast<long long>(total_));
+}
+
+}  // namespace regolith::tools
+
+int main(int argc, char** argv) {
+  using namespace regolith::tools;
+  CLI::App app{"regolith: multi-modal loop closing for planetary rovers, tested in simulation"};
+  app.require_subcommand(1);
+  auto& commands = Commands();
+  std::sort(commands.begin(), commands.end(),
+            [](const CommandSpec& a, const CommandSpec& b) { return a.name < b.name; });
+  std::map<CLI::App*, RunFn> runners;
+  for (const auto& command : commands) {
+    CLI::App* sub = app.add_subcommand(command.name, command.description);
+    runners[sub] = command.setup(*sub);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  for (auto& [sub, run] : runners) {
+    if (!sub->parsed()) continue;
+    try {
+      return run();
+    } catch (const std::exception& e) {
+      std::cerr << "regolith " << sub->get_name() << ": error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  return 1;
+}
