@@ -1,3 +1,3 @@
-foreach(dir common io frontend submap backend loop pipeline)
+foreach(dir common io frontend submap backend loop metrics pipeline)
   add_subdirectory(${dir})
 endforeach()

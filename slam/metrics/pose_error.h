@@ -1,0 +1,47 @@
+#pragma once
+// Pose-accuracy metrics against ground truth, as in the paper's tables (DESIGN.md §4 metrics/).
+#include <Eigen/Geometry>
+#include <vector>
+
+namespace regolith::slam {
+
+/// Error of one estimated pose: T_err = T_est · T_gt⁻¹.
+struct PoseError {
+  double position_m = 0.0;   ///< ‖t_err‖ [m]
+  double z_m = 0.0;          ///< |t_err.z| [m]
+  double angle_rad = 0.0;    ///< arccos((tr R_err − 1)/2) [rad]
+};
+
+PoseError ComputePoseError(const Eigen::Isometry3d& T_world_est, const Eigen::Isometry3d& T_world_gt);
+
+struct PoseErrorRmse {
+  double position_m = 0.0;
+  double z_m = 0.0;
+  double angle_rad = 0.0;
+  int count = 0;
+};
+
+/// RMSE over per-pose errors (e.g. every submap origin). Sizes must match.
+PoseErrorRmse ComputeRmse(const std::vector<Eigen::Isometry3d>& T_world_est,
+                          const std::vector<Eigen::Isometry3d>& T_world_gt);
+
+/// Closed-form rigid alignment (Horn 1987 / Umeyama without scale) of estimated positions
+/// onto ground truth: returns T_gt_est minimising Σ‖p_gt − T·p_est‖².
+Eigen::Isometry3d AlignRigid(const std::vector<Eigen::Vector3d>& p_est,
+                             const std::vector<Eigen::Vector3d>& p_gt);
+
+/// Absolute trajectory error: RMSE of positions after rigid alignment [m].
+double AteRmse(const std::vector<Eigen::Isometry3d>& T_world_est,
+               const std::vector<Eigen::Isometry3d>& T_world_gt);
+
+struct RpeResult {
+  double translation_rmse_m = 0.0;
+  double rotation_rmse_rad = 0.0;
+  int count = 0;
+};
+
+/// Relative pose error over index offset `delta` (pose i to i+delta).
+RpeResult Rpe(const std::vector<Eigen::Isometry3d>& T_world_est,
+              const std::vector<Eigen::Isometry3d>& T_world_gt, int delta);
+
+}  // namespace regolith::slam
