@@ -1,0 +1,128 @@
+#include "slam/frontend/stereo_depth.h"
+
+#include <opencv2/calib3d.hpp>
+#include <sstream>
+#include <stdexcept>
+
+namespace regolith::slam {
+namespace {
+
+bool Fail(std::string* why, const std::string& message) {
+  if (why) *why = message;
+  return false;
+}
+
+void CheckCalibration(const StereoCalibration& calib, const char* where) {
+  if (!(calib.fx() > 0.0 && calib.fy() > 0.0 && calib.baseline_m > 0.0)) {
+    std::ostringstream os;
+    os << where << ": calibration needs fx, fy, baseline_m > 0 (fx=" << calib.fx()
+       << ", fy=" << calib.fy() << ", baseline_m=" << calib.baseline_m << ")";
+    throw std::invalid_argument(os.str());
+  }
+}
+
+}  // namespace
+
+bool StereoDepthConfig::IsValid(std::string* why) const {
+  if (min_disparity_px < 0) return Fail(why, "stereo_depth.min_disparity_px must be >= 0");
+  if (num_disparities_px <= 0 || num_disparities_px % 16 != 0)
+    return Fail(why, "stereo_depth.num_disparities_px must be a positive multiple of 16, got " +
+                         std::to_string(num_disparities_px));
+  if (block_size_px < 1 || block_size_px > 11 || block_size_px % 2 == 0)
+    return Fail(why, "stereo_depth.block_size_px must be odd in [1, 11], got " +
+                         std::to_string(block_size_px));
+  if (p1 <= 0 || p2 <= p1) return Fail(why, "stereo_depth needs 0 < p1 < p2");
+  if (uniqueness_ratio_pct < 0 || uniqueness_ratio_pct > 100)
+    return Fail(why, "stereo_depth.uniqueness_ratio_pct must be in [0, 100]");
+  if (speckle_window_px < 0 || speckle_range_px < 0)
+    return Fail(why, "stereo_depth speckle window/range must be >= 0");
+  if (pre_filter_cap < 1 || pre_filter_cap > 63)
+    return Fail(why, "stereo_depth.pre_filter_cap must be in [1, 63]");
+  if (!(min_range_m >= 0.0 && max_range_m > min_range_m))
+    return Fail(why, "stereo_depth needs 0 <= min_range_m < max_range_m");
+  if (cloud_stride_px < 1) return Fail(why, "stereo_depth.cloud_stride_px must be >= 1");
+  return true;
+}
+
+cv::Mat ComputeDisparity(const cv::Mat& left, const cv::Mat& right, const StereoDepthConfig& config) {
+  std::string why;
+  if (!config.IsValid(&why)) throw std::invalid_argument("ComputeDisparity: " + why);
+  if (left.empty() || right.empty() || left.size() != right.size() || left.type() != CV_8UC1 ||
+      right.type() != CV_8UC1) {
+    std::ostringstream os;
+    os << "ComputeDisparity: need two non-empty CV_8UC1 images of equal size, got " << left.cols
+       << "x" << left.rows << " type " << left.type() << " and " << right.cols << "x" << right.rows
+       << " type " << right.type();
+    throw std::invalid_argument(os.str());
+  }
+  const int area = config.block_size_px * config.block_size_px;  // OpenCV's P1/P2 scaling
+  const int mode = config.full_dp ? cv::StereoSGBM::MODE_HH : cv::StereoSGBM::MODE_SGBM_3WAY;
+  cv::Ptr<cv::StereoSGBM> sgbm = cv::StereoSGBM::create(
+      config.min_disparity_px, config.num_disparities_px, config.block_size_px, config.p1 * area,
+      config.p2 * area, config.disp12_max_diff_px, config.pre_filter_cap,
+      config.uniqueness_ratio_pct, config.speckle_window_px, config.speckle_range_px, mode);
+  cv::Mat disparity_fixed;  // CV_16S, 4 fractional bits
+  sgbm->compute(left, right, disparity_fixed);
+  cv::Mat disparity_px;
+  disparity_fixed.convertTo(disparity_px, CV_32F, 1.0 / cv::StereoMatcher::DISP_SCALE);
+  // SGBM marks unmatched pixels and removed speckles with (min_disparity - 1).
+  disparity_px.setTo(-1.0f, disparity_px < static_cast<float>(config.min_disparity_px));
+  return disparity_px;
+}
+
+cv::Mat DisparityToDepth(const cv::Mat& disparity_px, const StereoCalibration& calib) {
+  CheckCalibration(calib, "DisparityToDepth");
+  if (disparity_px.type() != CV_32F)
+    throw std::invalid_argument("DisparityToDepth: disparity must be CV_32F, got type " +
+                                std::to_string(disparity_px.type()));
+  const float fb = static_cast<float>(calib.fx() * calib.baseline_m);
+  cv::Mat depth_m(disparity_px.size(), CV_32F);
+  for (int v = 0; v < disparity_px.rows; ++v) {
+    const float* d = disparity_px.ptr<float>(v);
+    float* z = depth_m.ptr<float>(v);
+    for (int u = 0; u < disparity_px.cols; ++u) z[u] = d[u] > 0.0f ? fb / d[u] : 0.0f;
+  }
+  return depth_m;
+}
+
+Cloud::Ptr DepthToCloud(const cv::Mat& depth_m, const cv::Mat& left, const StereoCalibration& calib,
+                        const StereoDepthConfig& config) {
+  CheckCalibration(calib, "DepthToCloud");
+  if (depth_m.type() != CV_32F || left.type() != CV_8UC1 || depth_m.size() != left.size())
+    throw std::invalid_argument("DepthToCloud: need CV_32F depth and CV_8UC1 image of equal size");
+  const int stride = config.cloud_stride_px;
+  const double inv_fx = 1.0 / calib.fx(), inv_fy = 1.0 / calib.fy();
+  auto cloud = std::make_shared<Cloud>();
+  cloud->reserve(static_cast<size_t>(depth_m.rows / stride + 1) * (depth_m.cols / stride + 1));
+  for (int v = 0; v < depth_m.rows; v += stride) {
+    const float* z = depth_m.ptr<float>(v);
+    const uint8_t* grey = left.ptr<uint8_t>(v);
+    for (int u = 0; u < depth_m.cols; u += stride) {
+      if (!(z[u] >= config.min_range_m && z[u] <= config.max_range_m)) continue;
+      pcl::PointXYZRGB p;
+      p.x = static_cast<float>((u - calib.cx()) * inv_fx * z[u]);
+      p.y = static_cast<float>((v - calib.cy()) * inv_fy * z[u]);
+      p.z = z[u];
+      p.r = p.g = p.b = grey[u];
+      cloud->push_back(p);
+    }
+  }
+  return cloud;
+}
+
+DepthFrame ComputeDepthFrame(const StereoFrame& frame, const StereoCalibration& calib,
+                             const StereoDepthConfig& config) {
+  DepthFrame out;
+  out.t_ns = frame.t_ns;
+  out.left = frame.left;
+  out.disparity_px = ComputeDisparity(frame.left, frame.right, config);
+  out.cloud_cam = DepthToCloud(DisparityToDepth(out.disparity_px, calib), frame.left, calib, config);
+  return out;
+}
+
+Eigen::Vector3d BackProject(double u, double v, double disparity_px, const StereoCalibration& calib) {
+  const double z = calib.fx() * calib.baseline_m / disparity_px;
+  return {(u - calib.cx()) * z / calib.fx(), (v - calib.cy()) * z / calib.fy(), z};
+}
+
+}  // namespace regolith::slam

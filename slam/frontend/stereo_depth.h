@@ -1,0 +1,65 @@
+#pragma once
+// Stereo depth (DESIGN.md §4 slam/frontend): OpenCV semi-global matching (Hirschmüller 2008)
+// on a rectified pair -> disparity [px] -> depth z = f·b/d [m] -> a grey-coloured cloud in the
+// left camera frame (OpenCV: x right, y down, z forward), limited to a maximum range because
+// stereo depth error grows with z² (σ_z = z²·σ_d / (f·b)).
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "slam/common/types.h"
+
+namespace regolith::slam {
+
+/// PointXYZRGB with r = g = b = left-image grey value: CSHOT colour needs RGB later.
+using Cloud = pcl::PointCloud<pcl::PointXYZRGB>;
+
+struct StereoDepthConfig {
+  int min_disparity_px = 0;      ///< smallest disparity searched [px]
+  int num_disparities_px = 64;   ///< search range [px], multiple of 16 (64 → z ≥ 0.82 m at f·b = 52 px·m)
+  int block_size_px = 5;         ///< matching window side [px], odd, 1..11
+  int p1 = 8;                    ///< SGM penalty for |Δd| = 1, multiplied by block_size² [grey²]
+  int p2 = 32;                   ///< SGM penalty for |Δd| > 1, multiplied by block_size² [grey²]
+  int uniqueness_ratio_pct = 10; ///< best cost must beat the 2nd best by this margin [%]
+  int speckle_window_px = 100;   ///< regions smaller than this are speckles and removed [px²]
+  int speckle_range_px = 2;      ///< max disparity variation inside one region [px]
+  int disp12_max_diff_px = 1;    ///< left-right consistency tolerance [px], < 0 disables
+  int pre_filter_cap = 31;       ///< clip of the x-derivative prefilter [grey]
+  bool full_dp = false;          ///< 8 paths (slow) instead of the 3-way parallel variant
+  double min_range_m = 0.3;      ///< nearer depths are dropped from the cloud [m]
+  double max_range_m = 6.0;      ///< farther depths (z) are dropped from the cloud [m]
+  int cloud_stride_px = 2;       ///< take every n-th pixel in u and v for the cloud [px]
+  bool IsValid(std::string* why) const;
+};
+
+/// Result of the depth stage for one frame; every image is in the left rectified camera.
+struct DepthFrame {
+  int64_t t_ns = 0;
+  cv::Mat left;          ///< CV_8UC1 left image (shared with the input frame)
+  cv::Mat disparity_px;  ///< CV_32F [px], subpixel; ≤ 0 where there is no match
+  Cloud::Ptr cloud_cam;  ///< points in the left camera frame [m]
+};
+
+/// Semi-global matching with OpenCV's speckle filter; returns CV_32F disparity [px] with
+/// 1/16 px subpixel resolution (parabola fit in SGBM), invalid pixels set to -1.
+/// Throws std::invalid_argument on empty or mismatched images or an invalid config.
+cv::Mat ComputeDisparity(const cv::Mat& left, const cv::Mat& right, const StereoDepthConfig& config);
+
+/// z = f·b/d [m] (CV_32F), 0 where the disparity is invalid (d ≤ 0).
+cv::Mat DisparityToDepth(const cv::Mat& disparity_px, const StereoCalibration& calib);
+
+/// Back-projects every `cloud_stride_px`-th pixel with min_range ≤ z ≤ max_range into the left
+/// camera frame, coloured with the grey value of `left` (CV_8UC1, same size as depth).
+Cloud::Ptr DepthToCloud(const cv::Mat& depth_m, const cv::Mat& left, const StereoCalibration& calib,
+                        const StereoDepthConfig& config);
+
+/// The whole stage: disparity, depth and cloud for one frame.
+DepthFrame ComputeDepthFrame(const StereoFrame& frame, const StereoCalibration& calib,
+                             const StereoDepthConfig& config);
+
+/// Back-projects pixel (u, v) with disparity d > 0 to the left camera frame [m].
+Eigen::Vector3d BackProject(double u, double v, double disparity_px, const StereoCalibration& calib);
+
+}  // namespace regolith::slam
