@@ -2,6 +2,9 @@
 // A continuous procedural albedo field evaluated at any surface point (DESIGN.md §4 terrain/).
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
+
+#include "terrain/noise.h"
 
 namespace regolith::terrain {
 
@@ -9,9 +12,15 @@ struct AlbedoConfig {
   double mean = 0.12;            ///< mean ground albedo [0..1] (basalt ~0.1, lunar highland ~0.25)
   double large_scale_m = 4.0;    ///< wavelength of the coarsest octave [m]
   double large_contrast = 0.25;  ///< relative amplitude of the multi-octave variation [-]
-  int octaves = 7;               ///< octaves of the multi-scale field [-]
+  int octaves = 6;               ///< octaves of the multi-scale field (4 per SIMD pass with speckle) [-]
   double speckle_scale_m = 0.006;  ///< wavelength of the fine regolith speckle [m]
   double speckle_contrast = 0.35;  ///< relative amplitude of the speckle [-]
+  double pebble_scale_m = 0.03;    ///< cell size of the pebble layer (a second layer at 0.4×) [m]
+  double pebble_density = 0.45;    ///< probability that a pebble cell holds a pebble [0..1]
+  double pebble_contrast = 0.45;   ///< largest relative albedo offset of a pebble [-]
+  double rock_scale_m = 0.04;      ///< wavelength of the coarsest rock-surface texture octave [m]
+  double rock_contrast = 0.3;      ///< relative amplitude of the rock-surface texture [-]
+  bool IsValid(std::string* why) const;
 };
 
 class AlbedoField {
@@ -27,6 +36,14 @@ class AlbedoField {
  private:
   AlbedoConfig config_;
   uint64_t seed_ = 0;
+  // Derived once in the constructor so At() is only arithmetic and hashing.
+  static constexpr int kMaxLaneGroups = 5;  // 16 fBm octaves + 2 speckle octaves, 4 per group
+  noise::Lanes4 lanes_[kMaxLaneGroups];     // fBm and speckle octaves with their weights
+  int lane_groups_ = 0;
+  uint32_t layer_seed_[7] = {};
+  float inv_speckle_ = 0.0f;   // 1 / speckle_scale_m
+  float inv_pebble_ = 0.0f;    // 1 / pebble_scale_m
+  float inv_rock_ = 0.0f;      // 1 / rock_scale_m
 };
 
 }  // namespace regolith::terrain

@@ -25,6 +25,7 @@ struct CraterConfig {
   double max_diameter_m = 12.0;   ///< largest crater generated [m]
   double depth_ratio = 0.15;      ///< depth / diameter of a fresh simple crater [-]
   double rim_ratio = 0.036;       ///< rim height / diameter [-]
+  double freshness_min = 1.0;     ///< each crater's relief is scaled by U(freshness_min, 1): degradation [-]
 };
 
 struct RockConfig {
@@ -38,6 +39,8 @@ struct RockConfig {
   double flattening = 0.6;        ///< height / diameter [-]
   float albedo_mean = 0.10;       ///< mean rock albedo [0..1]
   float albedo_spread = 0.03;     ///< per-rock albedo standard deviation [-]
+  int subdivisions = 3;           ///< icosphere subdivision level of a prototype (3: 1280 triangles) [-]
+  double max_tilt_rad = 0.3;      ///< largest random tilt of a placed rock [rad]
 };
 
 struct TerrainConfig {
@@ -52,6 +55,7 @@ struct TerrainConfig {
   RockConfig rocks;
   AlbedoConfig albedo;
   double sky_ambient = 0.05;      ///< sky irradiance relative to the sun's [-] (0 on the Moon)
+  double wall_height_m = 0.0;     ///< height of lab walls around the area above z = 0 (0: no walls) [m]
   bool IsValid(std::string* why) const;
 };
 
@@ -61,6 +65,7 @@ TerrainConfig MakePresetConfig(Preset preset, uint64_t seed, double size_m);
 struct Crater {
   Eigen::Vector2d center;  ///< world x, y [m]
   double diameter_m;
+  double freshness = 1.0;  ///< relief scale in (0, 1]: 1 = fresh profile, lower = degraded [-]
 };
 
 enum class SurfaceId : uint8_t { kGround = 1, kRock = 2, kWall = 3 };

@@ -1,0 +1,105 @@
+// The albedo field is evaluated once per rendered pixel, so it is a handful of hashed lattice
+// lookups: a gradient-noise fBm for the metre-to-centimetre structure, two octaves of value noise
+// for the millimetre regolith speckle, and two layers of "pebbles" (one hashed spot per lattice
+// cell, a single lookup each) whose sharp edges give the corners ORB and SGM need at pixel scale.
+#include <algorithm>
+#include <array>
+#include <vector>
+#include <cmath>
+#include <sstream>
+
+#include "terrain/albedo.h"
+#include "terrain/noise.h"
+
+namespace regolith::terrain {
+namespace {
+
+uint32_t LayerSeed(uint64_t seed, uint32_t layer) {
+  return static_cast<uint32_t>(noise::Mix64(seed * 0x9e3779b97f4a7c15ULL + layer));
+}
+
+// One pebble per lattice cell with probability `density`: a disc inside the cell, albedo offset in
+// [-1, 1] (dark and bright clasts); 0 outside the disc.
+float Pebble(float x, float y, float inv_cell, float density, uint32_t seed) {
+  const float u = x * inv_cell, v = y * inv_cell;
+  const float fu = std::floor(u), fv = std::floor(v);
+  const uint32_t h = noise::HashCell(static_cast<int32_t>(fu), static_cast<int32_t>(fv), seed);
+  const uint32_t g = noise::HashCell(static_cast<int32_t>(h), 0x5bd1e995, seed);
+  const float radius = 0.15f + 0.25f * ((g & 0xffu) * (1.0f / 255.0f));
+  const float cx = radius + (1.0f - 2.0f * radius) * (((g >> 8) & 0xffu) * (1.0f / 255.0f));
+  const float cy = radius + (1.0f - 2.0f * radius) * (((g >> 16) & 0xffu) * (1.0f / 255.0f));
+  const float dx = u - fu - cx, dy = v - fv - cy;
+  const bool inside = noise::ToUnit(h) < density && dx * dx + dy * dy <= radius * radius;
+  return inside ? ((g >> 24) * (2.0f / 255.0f)) - 1.0f : 0.0f;
+}
+
+}  // namespace
+
+bool AlbedoConfig::IsValid(std::string* why) const {
+  std::ostringstream out;
+  if (!(mean > 0.0 && mean <= 1.0)) out << "albedo.mean: " << mean << " must be in (0, 1]";
+  else if (!(large_scale_m > 0.0)) out << "albedo.large_scale_m: " << large_scale_m << " must be > 0";
+  else if (octaves < 0 || octaves > 16) out << "albedo.octaves: " << octaves << " must be in [0, 16]";
+  else if (!(speckle_scale_m > 0.0)) out << "albedo.speckle_scale_m: " << speckle_scale_m << " must be > 0";
+  else if (!(pebble_scale_m > 0.0)) out << "albedo.pebble_scale_m: " << pebble_scale_m << " must be > 0";
+  else if (!(pebble_density >= 0.0 && pebble_density <= 1.0))
+    out << "albedo.pebble_density: " << pebble_density << " must be in [0, 1]";
+  else if (!(rock_scale_m > 0.0)) out << "albedo.rock_scale_m: " << rock_scale_m << " must be > 0";
+  else if (large_contrast < 0.0 || speckle_contrast < 0.0 || pebble_contrast < 0.0 || rock_contrast < 0.0)
+    out << "albedo: contrasts must be >= 0 (large " << large_contrast << ", speckle " << speckle_contrast
+        << ", pebble " << pebble_contrast << ", rock " << rock_contrast << ")";
+  if (why) *why = out.str();
+  return out.str().empty();
+}
+
+AlbedoField::AlbedoField(const AlbedoConfig& config, uint64_t seed) : config_(config), seed_(seed) {
+  for (uint32_t i = 0; i < 7; ++i) layer_seed_[i] = LayerSeed(seed, i);
+  inv_speckle_ = static_cast<float>(1.0 / config.speckle_scale_m);
+  inv_pebble_ = static_cast<float>(1.0 / config.pebble_scale_m);
+  inv_rock_ = static_cast<float>(1.0 / config.rock_scale_m);
+  // Every octave is one SIMD lane: fBm octaves (gain 0.5, normalised to unit standard deviation:
+  // variance (1 - 0.25^n) / 0.75 octaves) scaled by large_contrast, then two speckle octaves
+  // (weights 0.67, 0.33, normalised to unit deviation) scaled by speckle_contrast.
+  const double sigma = noise::Gradient2StdDev();
+  const double fbm_norm = 1.0 / (sigma * std::sqrt(std::max((1.0 - std::pow(0.25, config.octaves)) / 0.75, 1e-12)));
+  const double speckle_norm = 1.0 / (sigma * std::sqrt(0.67 * 0.67 + 0.33 * 0.33));
+  std::vector<std::array<double, 3>> lanes;  // frequency, weight, lane index (for seed and offset)
+  for (int i = 0; i < config.octaves; ++i)
+    lanes.push_back({std::ldexp(1.0 / config.large_scale_m, i), config.large_contrast * fbm_norm * std::pow(0.5, i), 0.0});
+  lanes.push_back({1.0 / config.speckle_scale_m, config.speckle_contrast * speckle_norm * 0.67, 0.0});
+  lanes.push_back({2.0 / config.speckle_scale_m, config.speckle_contrast * speckle_norm * 0.33, 0.0});
+  lane_groups_ = static_cast<int>((lanes.size() + 3) / 4);
+  for (size_t l = 0; l < lanes.size(); ++l) {
+    noise::Lanes4& group = lanes_[l / 4];
+    group.freq[l % 4] = static_cast<float>(lanes[l][0]);
+    group.weight[l % 4] = static_cast<float>(lanes[l][1]);
+    group.offset[l % 4] = 17.31f * static_cast<float>(l);  // lattices of octaves do not share the origin
+    group.seed[l % 4] = layer_seed_[1] + 0x9e37u * static_cast<uint32_t>(l);
+  }
+}
+
+float AlbedoField::At(const Eigen::Vector3f& p_world) const {
+  const float x = p_world.x(), y = p_world.y();
+  float variation = 0.0f;
+  for (int g = 0; g < lane_groups_; ++g) variation += noise::GradientSum4(x, y, lanes_[g]);
+  const float density = static_cast<float>(config_.pebble_density);
+  const float pebble = Pebble(x, y, inv_pebble_, density, layer_seed_[4]) +
+                       0.7f * Pebble(x, y, 2.5f * inv_pebble_, density, layer_seed_[5]);
+  const float albedo = static_cast<float>(config_.mean) * (1.0f + variation) *
+                       (1.0f + static_cast<float>(config_.pebble_contrast) * pebble);
+  return std::clamp(albedo, 0.01f, 1.0f);
+}
+
+float AlbedoField::RockAt(const Eigen::Vector3f& p_world, float rock_mean) const {
+  // Two skewed planar projections, so vertical faces are textured as well as tops.
+  const float x = p_world.x(), y = p_world.y(), z = p_world.z();
+  const float f = inv_rock_;
+  const uint32_t s = layer_seed_[6];
+  const float a = noise::Gradient2((x + 0.8f * z) * f, (y - 0.6f * z) * f, s) +
+                  0.5f * noise::Gradient2((y + 0.7f * z) * 2.0f * f, (x + 0.5f * z) * 2.0f * f, s + 1);
+  const float grain = noise::Value2((x + z) * inv_speckle_, (y - z) * inv_speckle_, s + 2);
+  const float t = 1.0f + static_cast<float>(config_.rock_contrast) * (1.6f * a + 0.5f * grain);
+  return std::clamp(rock_mean * t, 0.01f, 1.0f);
+}
+
+}  // namespace regolith::terrain

@@ -1,0 +1,136 @@
+#include "terrain/export.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <tbb/parallel_for.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace regolith::terrain {
+namespace {
+
+void Append(const Mesh& part, const Eigen::Affine3f& T_world_part, Mesh* out) {
+  const int base = static_cast<int>(out->vertices.size());
+  for (const auto& v : part.vertices) out->vertices.push_back(T_world_part * v);
+  for (const auto& t : part.triangles) out->triangles.push_back(t + Eigen::Vector3i::Constant(base));
+}
+
+std::ofstream OpenForWriting(const std::string& path, std::ios::openmode mode = std::ios::out) {
+  std::ofstream out(path, mode | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  return out;
+}
+
+}  // namespace
+
+Mesh WorldMesh(const Terrain& terrain) {
+  Mesh mesh = HeightfieldMesh(terrain.height);
+  size_t vertices = mesh.vertices.size(), triangles = mesh.triangles.size();
+  for (const auto& rock : terrain.rocks) {
+    vertices += terrain.rock_prototypes[rock.prototype].vertices.size();
+    triangles += terrain.rock_prototypes[rock.prototype].triangles.size();
+  }
+  mesh.vertices.reserve(vertices + terrain.walls.vertices.size());
+  mesh.triangles.reserve(triangles + terrain.walls.triangles.size());
+  for (const auto& rock : terrain.rocks) Append(terrain.rock_prototypes[rock.prototype], rock.T_world_rock, &mesh);
+  Append(terrain.walls, Eigen::Affine3f::Identity(), &mesh);
+  return mesh;
+}
+
+void WritePly(const Mesh& mesh, const std::string& path) {
+  std::ofstream out = OpenForWriting(path, std::ios::binary);
+  out << "ply\nformat binary_little_endian 1.0\ncomment regolith terrain, world frame [m]\n"
+      << "element vertex " << mesh.vertices.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+      << "element face " << mesh.triangles.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  static_assert(sizeof(Eigen::Vector3f) == 12 && sizeof(Eigen::Vector3i) == 12, "packed Eigen vectors");
+  // x86-64 is little endian: the in-memory floats and ints are the file's bytes.
+  out.write(reinterpret_cast<const char*>(mesh.vertices.data()),
+            static_cast<std::streamsize>(mesh.vertices.size() * sizeof(Eigen::Vector3f)));
+  std::vector<char> faces(mesh.triangles.size() * 13);
+  tbb::parallel_for(size_t{0}, mesh.triangles.size(), [&](size_t i) {
+    faces[i * 13] = 3;
+    std::memcpy(&faces[i * 13 + 1], mesh.triangles[i].data(), 12);
+  });
+  out.write(faces.data(), static_cast<std::streamsize>(faces.size()));
+  if (!out) throw std::runtime_error("cannot write " + path + " (write failed)");
+}
+
+FloatImage HeightImage(const Heightfield& height) {
+  FloatImage image{height.nx, height.ny, std::vector<float>(height.z.size())};
+  for (int row = 0; row < height.ny; ++row)
+    for (int col = 0; col < height.nx; ++col)
+      image.pixels[static_cast<size_t>(row) * height.nx + col] = height.At(col, height.ny - 1 - row);
+  return image;
+}
+
+FloatImage AlbedoImage(const Terrain& terrain) {
+  const Heightfield& h = terrain.height;
+  FloatImage image{h.nx, h.ny, std::vector<float>(h.z.size())};
+  tbb::parallel_for(0, h.ny, [&](int row) {
+    const int iy = h.ny - 1 - row;
+    for (int ix = 0; ix < h.nx; ++ix) {
+      const Eigen::Vector3f p(static_cast<float>(h.origin_x_m + ix * h.resolution_m),
+                              static_cast<float>(h.origin_y_m + iy * h.resolution_m), h.At(ix, iy));
+      image.pixels[static_cast<size_t>(row) * h.nx + ix] = terrain.albedo.At(p);
+    }
+  });
+  return image;
+}
+
+void WriteExr(const FloatImage& image, const std::string& path, const std::string& channel) {
+  try {
+    Imf::Header header(image.width, image.height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    header.channels().insert(channel, Imf::Channel(Imf::FLOAT));
+    Imf::OutputFile file(path.c_str(), header);
+    Imf::FrameBuffer frame;
+    frame.insert(channel, Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data())),
+                                     sizeof(float), sizeof(float) * image.width));
+    file.setFrameBuffer(frame);
+    file.writePixels(image.height);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot write " + path + ": " + e.what());
+  }
+}
+
+FloatImage ReadExr(const std::string& path, const std::string& channel) {
+  try {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i window = file.header().dataWindow();
+    if (!file.header().channels().findChannel(channel))
+      throw std::runtime_error("no channel '" + channel + "'");
+    FloatImage image;
+    image.width = window.max.x - window.min.x + 1;
+    image.height = window.max.y - window.min.y + 1;
+    image.pixels.resize(static_cast<size_t>(image.width) * image.height);
+    char* base = reinterpret_cast<char*>(image.pixels.data()) -
+                 (static_cast<ptrdiff_t>(window.min.x) + static_cast<ptrdiff_t>(window.min.y) * image.width) * sizeof(float);
+    Imf::FrameBuffer frame;
+    frame.insert(channel, Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * image.width));
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    return image;
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot read " + path + ": " + e.what());
+  }
+}
+
+void WriteRocksCsv(const std::vector<RockInstance>& rocks, const std::string& path) {
+  std::ofstream out = OpenForWriting(path);
+  out << "x,y,z,diameter\n";
+  char line[128];
+  for (const auto& r : rocks) {
+    std::snprintf(line, sizeof(line), "%.5f,%.5f,%.5f,%.5f\n", r.center_world.x(), r.center_world.y(),
+                  r.center_world.z(), r.diameter_m);
+    out << line;
+  }
+  if (!out) throw std::runtime_error("cannot write " + path + " (write failed)");
+}
+
+}  // namespace regolith::terrain
