@@ -1,0 +1,56 @@
+#pragma once
+// A scenario: everything needed to simulate one stereo-inertial sequence over procedural terrain,
+// plus the raw SLAM overrides and CI thresholds that later stages read. DESIGN.md §4 scenarios/.
+#include <yaml-cpp/yaml.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim/motion/imu.h"
+#include "sim/motion/trajectory.h"
+#include "sim/render/camera.h"
+#include "sim/render/renderer.h"
+#include "terrain/terrain.h"
+
+namespace regolith::scenarios {
+
+/// The sun of one pass: valid from `from_s` until the next pass starts.
+struct LightingPass {
+  double from_s = 0.0;      ///< start of this pass, sequence time [s]
+  sim::Lighting lighting;   ///< sun direction, softness, sky
+};
+
+/// A sweep: the same scenario run once per value of one key (dotted path into the YAML,
+/// list indices as numbers, e.g. `lighting.1.sun_azimuth_deg`).
+struct Sweep {
+  std::string key;             ///< dotted key path; empty = no sweep
+  std::vector<double> values;  ///< values substituted at `key`, in YAML units (degrees)
+  bool empty() const { return key.empty(); }
+};
+
+struct Scenario {
+  std::string name = "unnamed";
+  std::string source_file;          ///< the YAML this was read from
+  uint64_t seed = 42;               ///< master seed of every random stream [-]
+  terrain::TerrainConfig terrain;   ///< preset defaults + overrides
+  sim::StereoRigConfig rig;
+  double camera_rate_hz = 10.0;     ///< stereo frame rate [Hz]
+  sim::RenderConfig render;
+  sim::ImuConfig imu;
+  sim::PathConfig path;
+  std::vector<LightingPass> lighting;  ///< sorted by from_s, the first at 0
+  double max_duration_s = 0.0;      ///< simulate at most this long, 0 = the whole path [s]
+  int max_frames = 0;               ///< simulate at most this many stereo frames, 0 = all [-]
+  YAML::Node slam;                  ///< raw SLAM overrides (a map, parsed by later stages)
+  YAML::Node expect;                ///< raw CI thresholds (a map, parsed by later stages)
+  Sweep sweep;                      ///< the sweep declared in the file (empty if none)
+  int sweep_index = -1;             ///< which sweep value is applied, -1 = none
+  bool quick = false;               ///< the file's `quick:` overrides are applied
+
+  /// The lighting of the pass that contains sequence time t.
+  const sim::Lighting& LightingAt(double t_s) const;
+  bool IsValid(std::string* why) const;
+};
+
+}  // namespace regolith::scenarios

@@ -1,0 +1,212 @@
+#include "scenarios/yaml_reader.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace regolith::scenarios {
+namespace {
+
+std::string FormatNumber(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+std::string ScalarText(const YAML::Node& node) {
+  if (node.IsScalar()) return node.Scalar();
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "null";
+}
+
+std::string Join(const std::set<std::string>& keys) {
+  std::string out;
+  for (const auto& k : keys) out += (out.empty() ? "" : ", ") + k;
+  return out;
+}
+
+}  // namespace
+
+bool Bound::Contains(double v) const {
+  if (std::isnan(v)) return false;
+  const bool lo_ok = lo_open ? v > lo : v >= lo;
+  const bool hi_ok = hi_open ? v < hi : v <= hi;
+  return lo_ok && hi_ok;
+}
+
+std::string Bound::Describe() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  if (has_lo && has_hi) {
+    return "must be in " + std::string(lo_open ? "(" : "[") + FormatNumber(lo) + ", " +
+           FormatNumber(hi) + (hi_open ? ")" : "]");
+  }
+  if (has_lo) return std::string("must be ") + (lo_open ? "> " : ">= ") + FormatNumber(lo);
+  if (has_hi) return std::string("must be ") + (hi_open ? "< " : "<= ") + FormatNumber(hi);
+  return "must be a finite number";
+}
+
+int LineOf(const YAML::Node& node, int fallback) {
+  if (!node.IsDefined()) return fallback;
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? fallback : mark.line + 1;
+}
+
+void FailAt(const std::string& file, const YAML::Node& node, int fallback_line,
+            const std::string& path, const std::string& what) {
+  throw ScenarioError(file + ":" + std::to_string(LineOf(node, fallback_line)) + ": " +
+                      (path.empty() ? "" : path + ": ") + what);
+}
+
+double ScalarAsDouble(const std::string& file, const YAML::Node& node, int fallback_line,
+                      const std::string& path) {
+  double v = 0.0;
+  if (!node.IsScalar() || !YAML::convert<double>::decode(node, v)) {
+    FailAt(file, node, fallback_line, path, "'" + ScalarText(node) + "' is not a number");
+  }
+  if (!std::isfinite(v)) FailAt(file, node, fallback_line, path, node.Scalar() + " is not finite");
+  return v;
+}
+
+Eigen::Vector2d NodeAsVector2(const std::string& file, const YAML::Node& node, int fallback_line,
+                              const std::string& path) {
+  if (!node.IsSequence() || node.size() != 2) {
+    FailAt(file, node, fallback_line, path, "'" + ScalarText(node) + "' must be a list [x, y]");
+  }
+  const int line = LineOf(node, fallback_line);
+  return {ScalarAsDouble(file, node[0], line, path + "[0]"),
+          ScalarAsDouble(file, node[1], line, path + "[1]")};
+}
+
+MapReader::MapReader(YAML::Node node, std::string file, std::string path, int fallback_line)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
+  line_ = scenarios::LineOf(node_, fallback_line);
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
+    FailHere("'" + ScalarText(node_) + "' must be a map of keys");
+  }
+}
+
+std::string MapReader::KeyPath(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool MapReader::Has(const std::string& key) const {
+  if (!node_.IsMap()) return false;
+  const YAML::Node& c = node_;
+  return c[key].IsDefined();
+}
+
+YAML::Node MapReader::Lookup(const std::string& key) {
+  known_.insert(key);
+  if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const YAML::Node& c = node_;
+  return c[key];
+}
+
+int MapReader::LineOf(const std::string& key) const {
+  if (!node_.IsMap()) return line_;
+  const YAML::Node& c = node_;
+  return scenarios::LineOf(c[key], line_);
+}
+
+void MapReader::Fail(const std::string& key, const std::string& what) const {
+  throw ScenarioError(file_ + ":" + std::to_string(LineOf(key)) + ": " + KeyPath(key) + ": " + what);
+}
+
+void MapReader::FailHere(const std::string& what) const {
+  throw ScenarioError(file_ + ":" + std::to_string(line_) + ": " +
+                      (path_.empty() ? "" : path_ + ": ") + what);
+}
+
+void MapReader::Get(const std::string& key, double* out, Bound bound) {
+  const YAML::Node n = Lookup(key);
+  if (!n.IsDefined()) return;
+  const double v = ScalarAsDouble(file_, n, line_, KeyPath(key));
+  if (!bound.Contains(v)) Fail(key, n.Scalar() + " " + bound.Describe());
+  *out = v;
+}
+
+void MapReader::Get(const std::string& key, float* out, Bound bound) {
+  double v = *out;
+  Get(key, &v, bound);
+  *out = static_cast<float>(v);
+}
+
+void MapReader::Get(const std::string& key, int* out, Bound bound) {
+  const YAML::Node n = Lookup(key);
+  if (!n.IsDefined()) return;
+  int v = 0;
+  if (!n.IsScalar() || !YAML::convert<int>::decode(n, v)) {
+    Fail(key, "'" + ScalarText(n) + "' is not an integer");
+  }
+  if (!bound.Contains(v)) Fail(key, n.Scalar() + " " + bound.Describe());
+  *out = v;
+}
+
+void MapReader::Get(const std::string& key, uint64_t* out) {
+  const YAML::Node n = Lookup(key);
+  if (!n.IsDefined()) return;
+  uint64_t v = 0;
+  if (!n.IsScalar() || n.Scalar().find('-') != std::string::npos ||
+      !YAML::convert<uint64_t>::decode(n, v)) {
+    Fail(key, "'" + ScalarText(n) + "' is not a non-negative integer");
+  }
+  *out = v;
+}
+
+void MapReader::Get(const std::string& key, bool* out) {
+  const YAML::Node n = Lookup(key);
+  if (!n.IsDefined()) return;
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
+    Fail(key, "'" + ScalarText(n) + "' is not true/false");
+  }
+  *out = v;
+}
+
+void MapReader::Get(const std::string& key, std::string* out) {
+  const YAML::Node n = Lookup(key);
+  if (!n.IsDefined()) return;
+  if (!n.IsScalar()) Fail(key, "'" + ScalarText(n) + "' is not a string");
+  *out = n.Scalar();
+}
+
+void MapReader::Get(const std::string& key, Eigen::Vector2d* out) {
+  const YAML::Node n = Lookup(key);
+  if (!n.IsDefined()) return;
+  *out = NodeAsVector2(file_, n, line_, KeyPath(key));
+}
+
+void MapReader::Get(const std::string& key, Eigen::Vector3d* out) {
+  const YAML::Node n = Lookup(key);
+  if (!n.IsDefined()) return;
+  if (!n.IsSequence() || n.size() != 3) Fail(key, "'" + ScalarText(n) + "' must be a list [x, y, z]");
+  const int line = scenarios::LineOf(n, line_);
+  for (int i = 0; i < 3; ++i) {
+    (*out)[i] = ScalarAsDouble(file_, n[i], line, KeyPath(key) + "[" + std::to_string(i) + "]");
+  }
+}
+
+void MapReader::GetDeg(const std::string& key, double* out_rad, Bound bound_deg) {
+  double deg = *out_rad * 180.0 / M_PI;
+  Get(key, &deg, bound_deg);
+  if (Has(key)) *out_rad = deg * M_PI / 180.0;
+}
+
+MapReader MapReader::Child(const std::string& key) {
+  return MapReader(Lookup(key), file_, KeyPath(key), LineOf(key));
+}
+
+YAML::Node MapReader::Raw(const std::string& key) { return Lookup(key); }
+
+void MapReader::Finish() const {
+  if (!node_.IsMap()) return;
+  for (auto it = node_.begin(); it != node_.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (known_.count(key) == 0) {
+      throw ScenarioError(file_ + ":" + std::to_string(scenarios::LineOf(it->first, line_)) + ": " +
+                          KeyPath(key) + ": unknown key (known: " + Join(known_) + ")");
+    }
+  }
+}
+
+}  // namespace regolith::scenarios

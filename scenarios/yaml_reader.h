@@ -1,0 +1,89 @@
+#pragma once
+// Checked reading of scenario YAML: every value is read through a MapReader that knows the file,
+// the key path and the line, so that unknown keys, wrong types and out-of-range values fail with
+// one line such as `scenarios/etna.yaml:12: path.speed_mps: -0.2 must be > 0`.
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <limits>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+namespace regolith::scenarios {
+
+/// A scenario file error; what() is the full one-line message.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// An allowed interval for a number; open or closed at each end.
+struct Bound {
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool lo_open = false;
+  bool hi_open = false;
+  static Bound Any() { return {}; }
+  static Bound Positive() { return {0.0, Bound{}.hi, true, false}; }
+  static Bound NonNegative() { return {0.0, Bound{}.hi, false, false}; }
+  static Bound Closed(double lo, double hi) { return {lo, hi, false, false}; }
+  bool Contains(double v) const;
+  std::string Describe() const;  ///< e.g. "must be > 0", "must be in [0, 1]"
+};
+
+class MapReader {
+ public:
+  /// `node` must be a map (or null/absent: an empty map); `path` is its key path ("" at the root).
+  MapReader(YAML::Node node, std::string file, std::string path, int fallback_line = 0);
+
+  bool Has(const std::string& key) const;
+  /// Reads `key` into *out if present (keeping the default otherwise); checks type and bound.
+  void Get(const std::string& key, double* out, Bound bound = Bound::Any());
+  void Get(const std::string& key, int* out, Bound bound = Bound::Any());
+  void Get(const std::string& key, uint64_t* out);
+  void Get(const std::string& key, bool* out);
+  void Get(const std::string& key, float* out, Bound bound = Bound::Any());
+  void Get(const std::string& key, std::string* out);
+  void Get(const std::string& key, Eigen::Vector2d* out);
+  void Get(const std::string& key, Eigen::Vector3d* out);
+  /// Reads degrees from YAML and stores radians; the bound is in degrees.
+  void GetDeg(const std::string& key, double* out_rad, Bound bound_deg = Bound::Any());
+  /// A nested map (empty reader if absent); marks `key` as known.
+  MapReader Child(const std::string& key);
+  /// The raw node of `key` (marks it known); invalid node if absent.
+  YAML::Node Raw(const std::string& key);
+  /// Throws for every key present in the map that no Get/Child/Raw asked for.
+  void Finish() const;
+
+  /// Error at `key` (its line), message "file:line: path.key: what".
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
+  /// Error at this map's own line.
+  [[noreturn]] void FailHere(const std::string& what) const;
+  std::string KeyPath(const std::string& key) const;
+  int LineOf(const std::string& key) const;
+  int line() const { return line_; }
+  const std::string& file() const { return file_; }
+  const YAML::Node& node() const { return node_; }
+
+ private:
+  YAML::Node Lookup(const std::string& key);
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+  int line_ = 0;
+  std::set<std::string> known_;
+};
+
+/// "file:line: path: what" for an arbitrary node (used for sequence elements).
+[[noreturn]] void FailAt(const std::string& file, const YAML::Node& node, int fallback_line,
+                         const std::string& path, const std::string& what);
+/// 1-based line of a node, or `fallback` when the node has no mark (e.g. a substituted value).
+int LineOf(const YAML::Node& node, int fallback);
+/// A scalar as a double; throws "path: 'x' is not a number" otherwise.
+double ScalarAsDouble(const std::string& file, const YAML::Node& node, int fallback_line,
+                      const std::string& path);
+Eigen::Vector2d NodeAsVector2(const std::string& file, const YAML::Node& node, int fallback_line,
+                              const std::string& path);
+
+}  // namespace regolith::scenarios

@@ -1,0 +1,165 @@
+#include "sim/export/frame_overlap.h"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace regolith::sim {
+namespace {
+
+/// Pinhole + radial-tangential projection (OpenCV order k1 k2 p1 p2) of a point with z > 0.
+Eigen::Vector2d ProjectPoint(const PinholeCamera& k, const Eigen::Vector3d& p) {
+  const double x = p.x() / p.z(), y = p.y() / p.z();
+  if (!k.HasDistortion()) return {k.fx * x + k.cx, k.fy * y + k.cy};
+  const double r2 = x * x + y * y, radial = 1.0 + k.k1 * r2 + k.k2 * r2 * r2;
+  const double xd = x * radial + 2 * k.p1 * x * y + k.p2 * (r2 + 2 * x * x);
+  const double yd = y * radial + k.p1 * (r2 + 2 * y * y) + 2 * k.p2 * x * y;
+  return {k.fx * xd + k.cx, k.fy * yd + k.cy};
+}
+
+/// Normalised ray (x, y) of pixel (u, v): the inverse of ProjectPoint by fixed-point iteration.
+Eigen::Vector2d UnprojectPixel(const PinholeCamera& k, double u, double v) {
+  const Eigen::Vector2d d((u - k.cx) / k.fx, (v - k.cy) / k.fy);
+  if (!k.HasDistortion()) return d;
+  Eigen::Vector2d xy = d;
+  for (int it = 0; it < 20; ++it) {
+    const Eigen::Vector2d pd = ProjectPoint(k, Eigen::Vector3d(xy.x(), xy.y(), 1.0));
+    xy -= Eigen::Vector2d((pd.x() - k.cx) / k.fx, (pd.y() - k.cy) / k.fy) - d;
+  }
+  return xy;
+}
+
+/// Depth of the subsampled grid at full-resolution pixel (u, v): bilinear where the four
+/// neighbours are valid and agree (smooth surface), nearest neighbour otherwise; 0 = none.
+float SampleDepth(const cv::Mat& grid, int stride, double u, double v, double tol) {
+  const double gx = (u - stride / 2) / stride, gy = (v - stride / 2) / stride;
+  const int x0 = static_cast<int>(std::floor(gx)), y0 = static_cast<int>(std::floor(gy));
+  const int nx = std::clamp(static_cast<int>(std::lround(gx)), 0, grid.cols - 1);
+  const int ny = std::clamp(static_cast<int>(std::lround(gy)), 0, grid.rows - 1);
+  const float nearest = grid.at<float>(ny, nx);
+  if (x0 < 0 || y0 < 0 || x0 + 1 >= grid.cols || y0 + 1 >= grid.rows) return nearest;
+  const float d00 = grid.at<float>(y0, x0), d01 = grid.at<float>(y0, x0 + 1);
+  const float d10 = grid.at<float>(y0 + 1, x0), d11 = grid.at<float>(y0 + 1, x0 + 1);
+  const float lo = std::min({d00, d01, d10, d11}), hi = std::max({d00, d01, d10, d11});
+  if (lo <= 0.0f || hi - lo > 4.0 * tol) return nearest;
+  const double fx = gx - x0, fy = gy - y0;
+  return static_cast<float>((1 - fy) * ((1 - fx) * d00 + fx * d01) + fy * ((1 - fx) * d10 + fx * d11));
+}
+
+}  // namespace
+
+bool FrameOverlapConfig::IsValid(std::string* why) const {
+  auto fail = [&](const char* what) {
+    if (why) *why = what;
+    return false;
+  };
+  if (!(min_separation_s >= 0)) return fail("min_separation_s must be >= 0");
+  if (!(min_overlap >= 0 && min_overlap <= 1)) return fail("min_overlap must be in [0, 1]");
+  if (depth_stride_px < 1) return fail("depth_stride_px must be >= 1");
+  if (point_stride < 1) return fail("point_stride must be >= 1");
+  if (!(depth_tolerance_m > 0) || !(depth_tolerance_rel >= 0)) return fail("depth tolerances must be > 0");
+  return true;
+}
+
+FrameOverlap::FrameOverlap(const PinholeCamera& camera, FrameOverlapConfig config)
+    : camera_(camera), config_(config) {
+  std::string why;
+  if (!config_.IsValid(&why)) throw std::invalid_argument("FrameOverlapConfig: " + why);
+}
+
+void FrameOverlap::AddFrame(int64_t t_ns, const Eigen::Isometry3d& T_world_cam, const cv::Mat& depth) {
+  if (depth.type() != CV_32FC1 || depth.cols != camera_.width || depth.rows != camera_.height) {
+    throw std::invalid_argument("FrameOverlap::AddFrame: depth must be CV_32FC1 of the camera's size");
+  }
+  const int s = config_.depth_stride_px;
+  Frame f;
+  f.t_ns = t_ns;
+  f.T_cam_world = T_world_cam.inverse();
+  f.depth = cv::Mat(camera_.height / s, camera_.width / s, CV_32FC1);
+  for (int r = 0; r < f.depth.rows; ++r) {
+    for (int c = 0; c < f.depth.cols; ++c) f.depth.at<float>(r, c) = depth.at<float>(r * s + s / 2, c * s + s / 2);
+  }
+  for (int r = 0; r < f.depth.rows; r += config_.point_stride) {
+    for (int c = 0; c < f.depth.cols; c += config_.point_stride) {
+      const float z = f.depth.at<float>(r, c);
+      if (!(z > 0.0f) || !std::isfinite(z)) continue;
+      const Eigen::Vector2d xy = UnprojectPixel(camera_, c * s + s / 2, r * s + s / 2);
+      const Eigen::Vector3d p_world = T_world_cam * Eigen::Vector3d(xy.x() * z, xy.y() * z, z);
+      f.points_world.push_back(p_world.cast<float>());
+      f.box.extend(f.points_world.back());
+    }
+  }
+  if (!f.box.isEmpty()) {
+    const float grow = static_cast<float>(config_.depth_tolerance_m + config_.depth_tolerance_rel * f.box.diagonal().norm());
+    f.box.min().array() -= grow;
+    f.box.max().array() += grow;
+  }
+  frames_.push_back(std::move(f));
+}
+
+double FrameOverlap::Fraction(const Frame& a, const Frame& b, int step) const {
+  int seen = 0, tested = 0;
+  const int s = config_.depth_stride_px;
+  for (size_t k = 0; k < a.points_world.size(); k += step) {
+    ++tested;
+    const Eigen::Vector3d p = b.T_cam_world * a.points_world[k].cast<double>();
+    if (p.z() <= 1e-6) continue;
+    const Eigen::Vector2d uv = ProjectPoint(camera_, p);
+    if (uv.x() < 0 || uv.y() < 0 || uv.x() > camera_.width - 1 || uv.y() > camera_.height - 1) continue;
+    const double tol = config_.depth_tolerance_m + config_.depth_tolerance_rel * p.z();
+    const float z_b = SampleDepth(b.depth, s, uv.x(), uv.y(), tol);
+    if (z_b > 0.0f && std::abs(p.z() - z_b) < tol) ++seen;
+  }
+  return tested == 0 ? 0.0 : static_cast<double>(seen) / tested;
+}
+
+double FrameOverlap::Overlap(int i, int j) const {
+  if (i < 0 || j < 0 || i >= frames() || j >= frames()) {
+    throw std::out_of_range("FrameOverlap::Overlap: frame index out of range");
+  }
+  return Fraction(frames_[i], frames_[j], 1);
+}
+
+std::vector<FrameOverlapPair> FrameOverlap::ComputePairs() const {
+  const int n = frames();
+  const int64_t min_sep_ns = static_cast<int64_t>(config_.min_separation_s * 1e9);
+  std::vector<std::vector<FrameOverlapPair>> per_frame(n);
+  tbb::parallel_for(0, n, [&](int i) {
+    const Frame& a = frames_[i];
+    if (a.points_world.empty()) return;
+    // ~1/16 of the points: rejects pairs far below the threshold at a fraction of the cost.
+    const int coarse_step = 16;
+    for (int j = 0; j < n; ++j) {
+      const Frame& b = frames_[j];
+      if (std::llabs(a.t_ns - b.t_ns) <= min_sep_ns || b.box.isEmpty()) continue;
+      if (!a.box.intersects(b.box)) continue;  // j's surface must contain the points it sees
+      if (a.points_world.size() > 64 * coarse_step &&
+          Fraction(a, b, coarse_step) < 0.25 * config_.min_overlap) {
+        continue;
+      }
+      const double overlap = Fraction(a, b, 1);
+      if (overlap > config_.min_overlap) per_frame[i].push_back({i, j, a.t_ns, b.t_ns, overlap});
+    }
+  });
+  std::vector<FrameOverlapPair> pairs;
+  for (auto& v : per_frame) pairs.insert(pairs.end(), v.begin(), v.end());
+  return pairs;
+}
+
+void WriteFrameOverlapCsv(const std::string& path, const std::vector<FrameOverlapPair>& pairs) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  out << "#frame_i,frame_j,t_i [ns],t_j [ns],overlap\n";
+  char buf[96];
+  for (const auto& p : pairs) {
+    std::snprintf(buf, sizeof(buf), "%d,%d,%lld,%lld,%.4f\n", p.i, p.j,
+                  static_cast<long long>(p.t_i_ns), static_cast<long long>(p.t_j_ns), p.overlap);
+    out << buf;
+  }
+  out.close();
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace regolith::sim

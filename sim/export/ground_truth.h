@@ -1,0 +1,27 @@
+#pragma once
+// Ground-truth body states and their text formats (EuRoC state_groundtruth_estimate0, TUM).
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace regolith::sim {
+
+struct GroundTruthState {
+  int64_t t_ns = 0;
+  Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d v_world = Eigen::Vector3d::Zero();     ///< [m/s]
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();   ///< [rad/s]
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();  ///< [m/s²]
+};
+
+/// EuRoC state_groundtruth_estimate0/data.csv: t [ns], p, q (w, x, y, z), v, b_w, b_a.
+void WriteEurocGroundTruthCsv(const std::string& path, const std::vector<GroundTruthState>& states);
+/// TUM trajectory: "t x y z qx qy qz qw" with t in seconds.
+void WriteTumTrajectory(const std::string& path, const std::vector<int64_t>& t_ns,
+                        const std::vector<Eigen::Isometry3d>& T_world_body);
+
+/// Shortest "%.*g" text that reads back to the same double (lossless CSV values).
+std::string FormatExact(double v);
+
+}  // namespace regolith::sim
