@@ -1,0 +1,163 @@
+// PoseGraph: loop closure on a drifting square, robustness to a wrong loop, edge residuals
+// and disabling, marginal covariances against first-order composition.
+#include "slam/backend/pose_graph.h"
+
+#include "tests/slam/backend/synthetic_graph.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace regolith::slam {
+namespace {
+
+using testing::FillGraph;
+using testing::LoopCovariance;
+using testing::MakeSquareLaps;
+
+constexpr int kPerSide = 10;
+constexpr int kLoopNode = 4 * kPerSide;  // back at the start
+constexpr double kSide = 10.0;          // [m]
+constexpr double kYawSigma = 0.03;      // [rad/step], ≈ 11° (1σ) of yaw drift over the lap
+
+double PositionError(const PoseGraph& g, const testing::SquareLaps& laps, int i) {
+  return (g.Pose(i).translation() - laps.T_world_gt[i].translation()).norm();
+}
+
+double PositionRmse(const PoseGraph& g, const testing::SquareLaps& laps) {
+  double sum = 0.0;
+  for (size_t i = 0; i < laps.T_world_gt.size(); ++i) sum += std::pow(PositionError(g, laps, i), 2);
+  return std::sqrt(sum / laps.T_world_gt.size());
+}
+
+double MaxDisplacement(const PoseGraph& g, const std::vector<Eigen::Isometry3d>& before) {
+  double max_d = 0.0;
+  for (size_t i = 0; i < before.size(); ++i)
+    max_d = std::max(max_d, (g.Pose(i).translation() - before[i].translation()).norm());
+  return max_d;
+}
+
+std::vector<Eigen::Isometry3d> Poses(const PoseGraph& g) {
+  std::vector<Eigen::Isometry3d> out;
+  for (int64_t id : g.NodeIds()) out.push_back(g.Pose(id));
+  return out;
+}
+
+class SquareLoop : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    laps_ = MakeSquareLaps(kLoopNode + 1, kPerSide, kSide, kYawSigma, /*seed=*/2024);
+    FillGraph(laps_, &graph_);
+  }
+  int AddTrueLoop(int from, int to) {
+    const Eigen::Isometry3d T = laps_.T_world_gt[from].inverse() * laps_.T_world_gt[to];
+    return graph_.AddEdge(from, to, EdgeKind::kLoopSubmap, T, LoopCovariance());
+  }
+  testing::SquareLaps laps_;
+  PoseGraph graph_;
+};
+
+TEST_F(SquareLoop, OdometryOnlyKeepsOdometryAndFirstNodeFixed) {
+  const OptimizeSummary s = graph_.Optimize();
+  EXPECT_TRUE(s.converged) << s.reason;
+  EXPECT_EQ(graph_.FixedNode(), 0);
+  EXPECT_LT(graph_.Pose(0).translation().norm(), 1e-12);
+  for (int i = 0; i <= kLoopNode; ++i)
+    EXPECT_LT((graph_.Pose(i).translation() - laps_.T_world_odom[i].translation()).norm(), 1e-6) << i;
+}
+
+TEST_F(SquareLoop, OneCorrectLoopRemovesNinetyPercentOfEndError) {
+  const double end_before = PositionError(graph_, laps_, kLoopNode);
+  const double rmse_before = PositionRmse(graph_, laps_);
+  ASSERT_GT(end_before, 0.5) << "the synthetic odometry should drift";
+  AddTrueLoop(kLoopNode, 0);
+  const OptimizeSummary s = graph_.Optimize();
+  ASSERT_TRUE(s.converged) << s.reason;
+  const double end_after = PositionError(graph_, laps_, kLoopNode);
+  const double rmse_after = PositionRmse(graph_, laps_);
+  RecordProperty("end_error_m", std::to_string(end_before) + " -> " + std::to_string(end_after));
+  RecordProperty("rmse_m", std::to_string(rmse_before) + " -> " + std::to_string(rmse_after));
+  EXPECT_LT(end_after, 0.1 * end_before) << "end error " << end_before << " → " << end_after << " m";
+  EXPECT_LT(rmse_after, 0.5 * rmse_before) << "RMSE " << rmse_before << " → " << rmse_after << " m";
+}
+
+TEST_F(SquareLoop, GrossWrongLoopUnderCauchyMovesNodesLittle) {
+  AddTrueLoop(kLoopNode, 0);
+  graph_.Optimize();
+  const std::vector<Eigen::Isometry3d> before = Poses(graph_);
+  // Claims opposite corners (≈14 m apart) coincide, with a 3 cm sigma: ≈ 470σ wrong.
+  const int wrong = graph_.AddEdge(kPerSide, 3 * kPerSide, EdgeKind::kLoopSubmap,
+                                   Eigen::Isometry3d::Identity(), LoopCovariance());
+  ASSERT_TRUE(graph_.Optimize().converged);
+  RecordProperty("wrong_loop_max_displacement_m", std::to_string(MaxDisplacement(graph_, before)));
+  EXPECT_LT(MaxDisplacement(graph_, before), 0.1) << "a wrong loop under Cauchy must barely move the graph";
+  const EdgeResidual r = graph_.Residual(wrong);
+  EXPECT_GT(r.chi2, 1e4) << "the wrong loop should stand out by its residual";
+  EXPECT_LT(r.robust_weight, 1e-3);
+  EXPECT_LT(graph_.Residual(0).chi2, 50.0) << "odometry edges stay consistent";
+  // Disabling the edge and re-optimizing restores the solution.
+  graph_.SetEdgeEnabled(wrong, false);
+  graph_.Optimize();
+  EXPECT_LT(MaxDisplacement(graph_, before), 1e-4);
+  EXPECT_FALSE(graph_.Edges()[wrong].enabled);
+}
+
+TEST_F(SquareLoop, SameWrongLoopWithoutRobustLossDragsTheGraph) {
+  // Control for the test above: the identical constraint with a quadratic cost does move nodes.
+  AddTrueLoop(kLoopNode, 0);
+  graph_.Optimize();
+  const std::vector<Eigen::Isometry3d> before = Poses(graph_);
+  graph_.AddEdge(kPerSide, 3 * kPerSide, EdgeKind::kOdometry, Eigen::Isometry3d::Identity(),
+                 LoopCovariance());
+  graph_.Optimize();
+  EXPECT_GT(MaxDisplacement(graph_, before), 2.0);
+}
+
+TEST_F(SquareLoop, ChainCovarianceEqualsFirstOrderComposition) {
+  graph_.Optimize();
+  const RelativeCovariances rel = graph_.ComputeRelativeCovariances(5, {5, 20, 2});
+  ASSERT_TRUE(rel.ok) << rel.reason;
+  for (auto [from, to] : {std::pair{5, 20}, std::pair{5, 2}}) {
+    UncertainPose expected;  // compose odometry edges from → to (inverted when going back)
+    for (int i = std::min(from, to); i < std::max(from, to); ++i)
+      expected = Compose(expected, UncertainPose{laps_.T_i_next[i], laps_.odom_cov});
+    if (to < from) expected = Inverse(expected);
+    const UncertainPose& got = rel.T_ref_node.at(to);
+    EXPECT_LT(Ominus(got.T, expected.T).norm(), 1e-6) << from << "→" << to;
+    EXPECT_LT((got.cov - expected.cov).norm(), 1e-6 * expected.cov.norm())
+        << from << "→" << to << "\ngot\n" << got.cov << "\nexpected\n" << expected.cov;
+  }
+  EXPECT_LT(rel.T_ref_node.at(5).cov.norm(), 1e-15);
+}
+
+TEST_F(SquareLoop, LoopShrinksRelativeUncertainty) {
+  graph_.Optimize();
+  const RelativeCovariances open = graph_.ComputeRelativeCovariances(0, {kLoopNode - 1});
+  AddTrueLoop(kLoopNode, 0);
+  graph_.Optimize();
+  const RelativeCovariances closed = graph_.ComputeRelativeCovariances(0, {kLoopNode - 1});
+  ASSERT_TRUE(open.ok && closed.ok) << open.reason << closed.reason;
+  const double tr_open = open.T_ref_node.at(kLoopNode - 1).cov.bottomRightCorner<3, 3>().trace();
+  const double tr_closed = closed.T_ref_node.at(kLoopNode - 1).cov.bottomRightCorner<3, 3>().trace();
+  EXPECT_LT(tr_closed, 0.1 * tr_open) << tr_open << " → " << tr_closed << " m²";
+}
+
+TEST(PoseGraph, RejectsBadInput) {
+  PoseGraph g;
+  g.AddNode(0, NodeKind::kSubmap, Eigen::Isometry3d::Identity());
+  g.AddNode(1, NodeKind::kKeyframe, Eigen::Isometry3d::Identity());
+  EXPECT_THROW(g.AddNode(1, NodeKind::kSubmap, Eigen::Isometry3d::Identity()), std::invalid_argument);
+  EXPECT_THROW(g.AddEdge(0, 7, EdgeKind::kOdometry, Eigen::Isometry3d::Identity(), Matrix6d::Identity()),
+               std::invalid_argument);
+  EXPECT_THROW(g.AddEdge(0, 1, EdgeKind::kOdometry, Eigen::Isometry3d::Identity(), Matrix6d::Zero()),
+               std::invalid_argument);
+  EXPECT_EQ(g.Kind(1), NodeKind::kKeyframe);
+  PoseGraphConfig bad;
+  bad.cauchy_scale = 0.0;
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("cauchy_scale"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace regolith::slam
