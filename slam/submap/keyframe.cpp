@@ -1,6 +1,7 @@
 #include "slam/submap/keyframe.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -38,6 +39,24 @@ std::vector<cv::KeyPoint> Bucket(const std::vector<cv::KeyPoint>& candidates, cv
   return kept;
 }
 
+/// Disparity at a subpixel location: bilinear where the four neighbours are valid and agree
+/// within 1 px (one surface), else the nearest pixel's value (≤ 0 = none).
+float SampleDisparity(const cv::Mat& disparity_px, const cv::Point2f& pt) {
+  const int u0 = static_cast<int>(std::floor(pt.x)), v0 = static_cast<int>(std::floor(pt.y));
+  if (u0 >= 0 && v0 >= 0 && u0 + 1 < disparity_px.cols && v0 + 1 < disparity_px.rows) {
+    const float d00 = disparity_px.at<float>(v0, u0), d01 = disparity_px.at<float>(v0, u0 + 1);
+    const float d10 = disparity_px.at<float>(v0 + 1, u0), d11 = disparity_px.at<float>(v0 + 1, u0 + 1);
+    const float lo = std::min({d00, d01, d10, d11}), hi = std::max({d00, d01, d10, d11});
+    if (lo > 0.0f && hi - lo < 1.0f) {
+      const float a = pt.x - u0, b = pt.y - v0;
+      return (1 - b) * ((1 - a) * d00 + a * d01) + b * ((1 - a) * d10 + a * d11);
+    }
+  }
+  const int u = std::clamp(static_cast<int>(std::lround(pt.x)), 0, disparity_px.cols - 1);
+  const int v = std::clamp(static_cast<int>(std::lround(pt.y)), 0, disparity_px.rows - 1);
+  return disparity_px.at<float>(v, u);
+}
+
 }  // namespace
 
 bool KeyframeConfig::IsValid(std::string* why) const {
@@ -71,9 +90,7 @@ void ExtractKeyframeFeatures(const cv::Mat& left, const cv::Mat& disparity_px,
   kf->p_cam.assign(kf->keypoints.size(), std::nullopt);
   for (size_t i = 0; i < kf->keypoints.size(); ++i) {
     const cv::Point2f& pt = kf->keypoints[i].pt;
-    const int u = std::clamp(static_cast<int>(std::lround(pt.x)), 0, left.cols - 1);
-    const int v = std::clamp(static_cast<int>(std::lround(pt.y)), 0, left.rows - 1);
-    const float d = disparity_px.at<float>(v, u);
+    const float d = SampleDisparity(disparity_px, pt);
     if (!(d > 0.0f)) continue;
     const Eigen::Vector3d p = BackProject(pt.x, pt.y, d, calib);
     if (p.z() >= config.min_depth_m && p.z() <= config.max_depth_m) kf->p_cam[i] = p;

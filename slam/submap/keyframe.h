@@ -46,7 +46,8 @@ struct Keyframe {
 
 /// ORB keypoints bucketed over the grid (strongest first in each cell, round-robin over the
 /// cells up to max_features), their descriptors and a 3D point from `disparity_px` (CV_32F,
-/// ≤ 0 = none) at the nearest pixel. Fills keypoints, descriptors, p_cam and image of `kf`.
+/// ≤ 0 = none), interpolated bilinearly on one surface. Fills keypoints, descriptors, p_cam
+/// and image of `kf`.
 void ExtractKeyframeFeatures(const cv::Mat& left, const cv::Mat& disparity_px,
                              const StereoCalibration& calib, const KeyframeConfig& config,
                              Keyframe* kf);
