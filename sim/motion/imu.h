@@ -17,7 +17,7 @@ struct ImuConfig {
   double accel_random_walk = 3.0e-3;             ///< [m/s³/√Hz]
   Eigen::Vector3d gyro_bias_init = Eigen::Vector3d::Zero();   ///< [rad/s]
   Eigen::Vector3d accel_bias_init = Eigen::Vector3d::Zero();  ///< [m/s²]
-  bool noise = true;
+  bool noise = true;                             ///< false: exact values plus the initial biases
   bool IsValid(std::string* why) const;
 };
 

@@ -13,6 +13,17 @@
 namespace regolith::sim {
 
 /// One path primitive. Angles in rad, lengths in m; `kind` selects which fields are read.
+/// Semantics (each segment starts where the previous one ended, at the current heading):
+///  line: straight to `to`. waypoints: straight lines through `waypoints`; line-line corners are
+///  blended with arcs. arc: tangent arc of radius_m sweeping angle_rad (+ left); `center` unused.
+///  circle: one full loop about `center`; a tangent approach line is driven first if the rover is
+///  not on the circle (error if inside). figure-eight: drives to `center` (the crossing point),
+///  then a left and a right lobe of radius_m (right first if clockwise), tangent to the heading.
+///  turn-in-place: yaw by angle_rad at rest. stop: zero velocity for duration_s. revisit: the
+///  pieces of segment `revisit_segment` again (after a transit line to their start), offset
+///  laterally, optionally reversed, with the body yawed by heading_offset_rad vs. the path.
+///  Corners that cannot be blended (after arcs, at revisit starts, heading offset changes)
+///  become a stop with a turn in place.
 struct PathSegment {
   enum class Kind { kLine, kArc, kCircle, kFigureEight, kTurnInPlace, kStop, kRevisit, kWaypoints };
   Kind kind = Kind::kLine;
@@ -35,8 +46,12 @@ struct PathConfig {
   double speed_mps = 0.2;          ///< cruise speed [m/s]
   double max_accel_mps2 = 0.1;     ///< accelerate / brake limit [m/s²]
   double max_yaw_rate_rps = 0.3;   ///< turn-in-place and corner limit [rad/s]
+  double max_yaw_accel_rps2 = 0.2;  ///< turn-in-place angular acceleration limit [rad/s²]
+  double corner_radius_m = 0.0;    ///< corner blend radius; 0 = speed / max_yaw_rate [m]
   double wheelbase_m = 0.6;        ///< footprint for roll/pitch from the ground plane [m]
-  double body_height_m = 0.3;      ///< body origin above the ground [m]
+  double track_m = 0.6;            ///< lateral wheel spacing of the footprint [m]
+  double body_height_m = 0.3;      ///< body origin above the ground plane, along its normal [m]
+  double smoothing_m = 0.05;       ///< spline knot spacing; terrain detail below it is smoothed [m]
   std::vector<PathSegment> segments;
   bool IsValid(std::string* why) const;
 };
@@ -47,6 +62,7 @@ struct BodyState {
   Eigen::Vector3d v_world;        ///< velocity [m/s]
   Eigen::Vector3d a_world;        ///< acceleration (no gravity) [m/s²]
   Eigen::Vector3d omega_body;     ///< angular velocity in the body frame [rad/s]
+  int segment = 0;                ///< index of the path segment being executed
 };
 
 class Trajectory {

@@ -1,0 +1,80 @@
+// IMU samples from the trajectory's analytic state with the Kalibr noise model
+// (github.com/ethz-asl/kalibr/wiki/IMU-Noise-Model): discrete white noise σ_d = σ/√Δt and a bias
+// random walk b_{k+1} = b_k + σ_b·√Δt·n_k.
+#include "sim/motion/imu.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "terrain/random.h"
+
+namespace regolith::sim {
+
+const Eigen::Vector3d& GravityWorld() {
+  static const Eigen::Vector3d g(0.0, 0.0, -9.81);
+  return g;
+}
+
+bool ImuConfig::IsValid(std::string* why) const {
+  const auto fail = [&](const char* name, double value, const char* rule) {
+    if (why) {
+      std::ostringstream out;
+      out << "imu: " << name << " = " << value << " " << rule;
+      *why = out.str();
+    }
+    return false;
+  };
+  if (!(rate_hz > 0.0 && std::isfinite(rate_hz))) return fail("rate_hz", rate_hz, "must be > 0");
+  const std::pair<const char*, double> densities[] = {{"gyro_noise_density", gyro_noise_density},
+                                                      {"accel_noise_density", accel_noise_density},
+                                                      {"gyro_random_walk", gyro_random_walk},
+                                                      {"accel_random_walk", accel_random_walk}};
+  for (const auto& [name, value] : densities)
+    if (!(value >= 0.0 && std::isfinite(value))) return fail(name, value, "must be >= 0");
+  if (!gyro_bias_init.allFinite() || !accel_bias_init.allFinite()) {
+    if (why) *why = "imu: gyro_bias_init and accel_bias_init must be finite";
+    return false;
+  }
+  return true;
+}
+
+std::vector<ImuMeasurement> SimulateImu(const Trajectory& trajectory, const ImuConfig& config,
+                                        uint64_t seed) {
+  std::string why;
+  if (!config.IsValid(&why)) throw std::invalid_argument(why);
+  const double dt = 1.0 / config.rate_hz;
+  const int64_t count = static_cast<int64_t>(std::floor(trajectory.duration_s() * config.rate_hz + 1e-9)) + 1;
+  const double sqrt_dt = std::sqrt(dt);
+  const double gyro_white = config.gyro_noise_density / sqrt_dt;
+  const double accel_white = config.accel_noise_density / sqrt_dt;
+  const double gyro_walk = config.gyro_random_walk * sqrt_dt;
+  const double accel_walk = config.accel_random_walk * sqrt_dt;
+  terrain::Rng rng(seed, "imu");
+  const auto normal3 = [&rng]() { return Eigen::Vector3d(rng.Normal(), rng.Normal(), rng.Normal()); };
+
+  std::vector<ImuMeasurement> out;
+  out.reserve(count);
+  Eigen::Vector3d b_g = config.gyro_bias_init, b_a = config.accel_bias_init;
+  for (int64_t k = 0; k < count; ++k) {
+    const int64_t t_ns = std::llround(static_cast<double>(k) * 1e9 / config.rate_hz);
+    const BodyState state = trajectory.At(t_ns);
+    const Eigen::Matrix3d R_world_body = state.T_world_body.linear();
+    ImuMeasurement m;
+    m.t_ns = t_ns;
+    m.gyro = state.omega_body + b_g;
+    m.accel = R_world_body.transpose() * (state.a_world - GravityWorld()) + b_a;
+    m.gyro_bias = b_g;
+    m.accel_bias = b_a;
+    if (config.noise) {
+      // Fixed draw order per sample: gyro white, accel white, gyro walk, accel walk.
+      m.gyro += gyro_white * normal3();
+      m.accel += accel_white * normal3();
+      b_g += gyro_walk * normal3();
+      b_a += accel_walk * normal3();
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace regolith::sim

@@ -1,0 +1,79 @@
+// Terrain following: the wheels stay on the ground, roll/pitch follow a tilted plane exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "sim/motion/terrain_follow.h"
+#include "tests/sim/motion/motion_test_util.h"
+
+namespace regolith::sim {
+namespace {
+
+constexpr int64_t kMs = 1000000;
+
+// Largest |wheel contact z − ground z| along the trajectory [m].
+double MaxWheelError(const Trajectory& trajectory, const terrain::Heightfield& ground) {
+  const auto wheels = motion::WheelContactsBody(trajectory.config());
+  double worst = 0.0;
+  for (int64_t t = 0; t <= trajectory.duration_ns(); t += 20 * kMs) {
+    const Eigen::Isometry3d T = trajectory.At(t).T_world_body;
+    for (const Eigen::Vector3d& wheel : wheels) {
+      const Eigen::Vector3d p = T * wheel;
+      worst = std::max(worst, std::abs(p.z() - ground.HeightAt(p.x(), p.y())));
+    }
+  }
+  return worst;
+}
+
+TEST(TerrainFollow, WheelsStayOnUndulatingGround) {
+  const terrain::Heightfield ground = motion_test::MakeGround(motion_test::Undulating);
+  const Trajectory trajectory(motion_test::RealisticPath(), ground);
+  const double worst = MaxWheelError(trajectory, ground);
+  std::cout << "[ measured ] max wheel contact height error on undulating ground: " << worst << " m\n";
+  EXPECT_LT(worst, 0.01) << "wheel contact height error";
+}
+
+TEST(TerrainFollow, RollAndPitchFollowATiltedPlane) {
+  const double gx = 0.12, gy = -0.07;  // slopes of z = gx·x + gy·y
+  const terrain::Heightfield ground = motion_test::MakeGround([&](double x, double y) { return gx * x + gy * y; });
+  const Eigen::Vector3d normal = Eigen::Vector3d(-gx, -gy, 1.0).normalized();
+  PathConfig config = motion_test::RealisticPath();
+  PathSegment turn;
+  turn.kind = PathSegment::Kind::kTurnInPlace;
+  turn.angle_rad = 2.0;
+  config.segments.push_back(turn);
+  const Trajectory trajectory(config, ground);
+  double worst_line = 0.0, worst_all = 0.0;
+  for (int64_t t = 0; t <= trajectory.duration_ns(); t += 20 * kMs) {
+    const BodyState s = trajectory.At(t);
+    const double angle = std::acos(std::min(1.0, s.T_world_body.linear().col(2).dot(normal)));
+    worst_all = std::max(worst_all, angle);
+    if (std::abs(s.omega_body.z()) < 1e-12) worst_line = std::max(worst_line, angle);
+  }
+  std::cout << "[ measured ] body z vs plane normal: " << worst_line << " rad on lines and stops, "
+            << worst_all << " rad anywhere (arcs, turns)\n";
+  EXPECT_LT(worst_line, 1e-6) << "exact where the heading is constant";
+  EXPECT_LT(worst_all, 1e-4) << "within the spline's smoothing while the heading changes";
+  const double wheels = MaxWheelError(trajectory, ground);
+  EXPECT_LT(wheels, 1e-4) << "wheels on the tilted plane";
+}
+
+TEST(TerrainFollow, RestingPoseOnAPlaneIsExact) {
+  const double gx = 0.2, gy = 0.1;
+  const terrain::Heightfield ground = motion_test::MakeGround([&](double x, double y) { return gx * x + gy * y; });
+  const PathConfig config;
+  for (double yaw = -3.0; yaw < 3.2; yaw += 0.5) {
+    const motion::Vector6d q = motion::RestingPose(ground, config, {1.0, 2.0}, yaw, "test");
+    const Eigen::Matrix3d R = motion::RotationZYX(q[motion::kYaw], q[motion::kPitch], q[motion::kRoll]);
+    const Eigen::Vector3d n = Eigen::Vector3d(-gx, -gy, 1.0).normalized();
+    EXPECT_LT((R.col(2) - n).norm(), 1e-6) << "yaw " << yaw;
+    EXPECT_NEAR(std::atan2(R(1, 0), R(0, 0)), yaw, 1e-12) << "yaw is kept";
+    const Eigen::Vector3d origin = q.head<3>();
+    EXPECT_LT((origin - Eigen::Vector3d(1.0, 2.0, gx + 2 * gy) - config.body_height_m * n).norm(), 1e-6)
+        << "body_height_m above the contact centre along the normal, yaw " << yaw;
+  }
+}
+
+}  // namespace
+}  // namespace regolith::sim
