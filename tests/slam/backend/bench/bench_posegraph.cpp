@@ -1,0 +1,149 @@
+// Pose-graph update time with 100 and 1000 submaps (issue 4 target: ≤ 50 ms per update at 1000).
+//
+// The graph: laps of a 70 m square with 10 submaps a side (40 per lap), drifting odometry and
+// a correct loop every 10 submaps to the first lap, optimized once. One "update" is what the
+// pipeline does per accepted loop: add the constraint and re-optimize warm-started.
+// Baseline (same run, same graph): one pass computing every edge's residual and chi² — the
+// printed ratio says how many such passes one update costs. Also: the first loop closure on a
+// purely odometric graph (a large correction), and the relative covariances for the
+// candidate queue (newest submap against every older one).
+#include "slam/backend/pose_graph.h"
+
+#include "tests/slam/backend/synthetic_graph.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+
+namespace regolith::slam {
+namespace {
+
+constexpr int kPerSide = 10;
+constexpr double kSide = 70.0;      // [m], submaps 7 m apart as in the paper
+constexpr double kYawSigma = 0.01;  // [rad/step]
+
+struct Fixture {
+  testing::SquareLaps laps;
+  std::unique_ptr<PoseGraph> graph;
+  int next_loop = 0;
+};
+
+Eigen::Isometry3d TrueRelative(const testing::SquareLaps& laps, int a, int b) {
+  return laps.T_world_gt[a].inverse() * laps.T_world_gt[b];
+}
+
+std::unique_ptr<Fixture> MakeFixture(int n, bool with_loops) {
+  auto f = std::make_unique<Fixture>();
+  f->laps = testing::MakeSquareLaps(n, kPerSide, kSide, kYawSigma, /*seed=*/77);
+  f->graph = std::make_unique<PoseGraph>();
+  testing::FillGraph(f->laps, f->graph.get());
+  const int lap = f->laps.nodes_per_lap;
+  if (with_loops) {
+    for (int i = lap; i < n; i += 10)
+      f->graph->AddEdge(i, i % lap, EdgeKind::kLoopSubmap, TrueRelative(f->laps, i, i % lap),
+                        testing::LoopCovariance());
+    f->graph->Optimize();
+  }
+  return f;
+}
+
+void BM_ResidualPass(benchmark::State& state) {  // the baseline
+  auto f = MakeFixture(state.range(0), true);
+  for (auto _ : state) {
+    double chi2 = 0.0;
+    for (const EdgeInfo& e : f->graph->Edges()) chi2 += f->graph->Residual(e.id).chi2;
+    benchmark::DoNotOptimize(chi2);
+  }
+}
+
+void BM_UpdateAfterLoop(benchmark::State& state) {
+  const int n = state.range(0);
+  auto f = MakeFixture(n, true);
+  const int lap = f->laps.nodes_per_lap;
+  int iterations = 0;
+  for (auto _ : state) {
+    // A new correct loop from the newest lap to an earlier pass at the same place.
+    const int from = n - 1 - (f->next_loop++ * 7) % (lap - 1);
+    const int to = from % lap;
+    f->graph->AddEdge(from, to, EdgeKind::kLoopSubmap, TrueRelative(f->laps, from, to), testing::LoopCovariance());
+    iterations += f->graph->Optimize().iterations;
+  }
+  state.counters["lm_iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+}
+
+void BM_FirstLoopClosure(benchmark::State& state) {
+  const int n = state.range(0);
+  int iterations = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto f = MakeFixture(n, false);
+    f->graph->Optimize();
+    state.ResumeTiming();
+    f->graph->AddEdge(n - 1, (n - 1) % f->laps.nodes_per_lap, EdgeKind::kLoopSubmap,
+                      TrueRelative(f->laps, n - 1, (n - 1) % f->laps.nodes_per_lap), testing::LoopCovariance());
+    iterations += f->graph->Optimize().iterations;
+  }
+  state.counters["lm_iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+}
+
+void BM_RelativeCovariancesNewestToAll(benchmark::State& state) {
+  const int n = state.range(0);
+  auto f = MakeFixture(n, true);
+  std::vector<int64_t> ids;
+  for (int i = 0; i < n - 2; ++i) ids.push_back(i);
+  for (auto _ : state) benchmark::DoNotOptimize(f->graph->ComputeRelativeCovariances(n - 1, ids).ok);
+}
+
+BENCHMARK(BM_ResidualPass)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_UpdateAfterLoop)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FirstLoopClosure)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_RelativeCovariancesNewestToAll)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// Collects real times so that ratios against the baseline can be printed after the table.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) ms_[r.benchmark_name()] = r.GetAdjustedRealTime();  // in the run's unit (ms)
+    ConsoleReporter::ReportRuns(runs);
+  }
+  void PrintRatios() const {
+    std::printf("\nratios (same run):\n");
+    for (const char* n : {"100", "1000"}) {
+      const std::string suffix = std::string("/") + n;
+      const double base = Get("BM_ResidualPass" + suffix);
+      for (const char* b : {"BM_UpdateAfterLoop", "BM_FirstLoopClosure", "BM_RelativeCovariancesNewestToAll"}) {
+        const std::string name = std::string(b) + suffix;
+        const double t = Get(name);
+        if (t > 0 && base > 0) std::printf("  %-40s %9.3f ms = %8.1f x residual pass (%.3f ms)\n", name.c_str(), t, t / base, base);
+      }
+    }
+    const double u100 = Get("BM_UpdateAfterLoop/100"), u1000 = Get("BM_UpdateAfterLoop/1000");
+    if (u100 > 0 && u1000 > 0)
+      std::printf("  update 1000 / update 100 submaps: %.1f x; target ≤ 50 ms at 1000: %s\n", u1000 / u100,
+                  u1000 <= 50.0 ? "met" : "NOT met");
+  }
+
+ private:
+  double Get(const std::string& name) const {
+    for (const auto& [k, v] : ms_)
+      if (k.rfind(name, 0) == 0) return v;
+    return -1.0;
+  }
+  std::map<std::string, double> ms_;
+};
+
+}  // namespace
+}  // namespace regolith::slam
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  regolith::slam::RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  reporter.PrintRatios();
+  benchmark::Shutdown();
+  return 0;
+}
