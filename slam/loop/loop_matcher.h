@@ -1,0 +1,39 @@
+#pragma once
+// The interface the loop-closing matchers plug into (DESIGN.md §4 loop/match3d, loop/matchkf):
+// given a candidate pair of submaps and the prior on their relative pose, a matcher returns a
+// value that either carries the inter-submap constraint or says which check rejected it.
+#include <memory>
+#include <string>
+
+#include "slam/common/se3.h"
+#include "slam/loop/candidates.h"
+#include "slam/submap/submap.h"
+
+namespace regolith::slam {
+
+enum class MatchingStrategy { kNone, k3d, kKf, kBoth };
+/// "none" | "3d" | "kf" | "both"; throws std::invalid_argument naming the value otherwise.
+MatchingStrategy ParseMatchingStrategy(const std::string& name);
+std::string ToString(MatchingStrategy strategy);
+
+/// Outcome of one matcher on one candidate pair.
+struct MatchResult {
+  bool accepted = false;
+  std::string reason;        ///< the check that rejected it (empty when accepted)
+  std::string modality;      ///< "3d" or "kf"
+  /// The measured relative pose of the older submap in the newer one, and its covariance
+  /// (se3.h convention) — valid when accepted.
+  Eigen::Isometry3d T_query_match = Eigen::Isometry3d::Identity();
+  Matrix6d cov = Matrix6d::Identity();
+  double score = 0.0;        ///< matcher-specific quality (fitness, inlier ratio) [-]
+};
+
+class LoopMatcher {
+ public:
+  virtual ~LoopMatcher() = default;
+  virtual std::string Modality() const = 0;
+  /// `prior` is T_query_match from the current graph estimate with its relative covariance.
+  virtual MatchResult Match(const Submap& query, const Submap& match, const UncertainPose& prior) = 0;
+};
+
+}  // namespace regolith::slam
