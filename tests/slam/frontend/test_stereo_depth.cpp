@@ -33,7 +33,7 @@ class StereoDepthTest : public ::testing::TestWithParam<PlaneCase> {};
 TEST_P(StereoDepthTest, MedianDepthErrorBelowTwoPercentWithinFourMetres) {
   const PlaneCase& pc = GetParam();
   const StereoCalibration calib = testing::MakeCalibration();
-  testing::TexturedPlane plane{pc.n.normalized(), pc.c, 0.006, testing::MakeTexture(2048, 7)};
+  testing::TexturedPlane plane{pc.n.normalized(), pc.c, 0.006, testing::MakeTexture(1024, 7)};
   cv::Mat depth_gt;
   const StereoFrame frame =
       testing::RenderStereo(plane, Eigen::Isometry3d::Identity(), calib, 1.0, 11, &depth_gt);

@@ -22,7 +22,7 @@ inline StereoCalibration MastCalibration(double scale) {
 }
 
 inline TexturedPlane Ground() {
-  static const cv::Mat texture = MakeTexture(2048, 5);  // 20 m period at 1 cm texels
+  static const cv::Mat texture = MakeTexture(1024, 5);  // 10 m period at 1 cm texels
   return {Eigen::Vector3d::UnitZ(), 0.0, 0.01, texture};
 }
 

@@ -59,7 +59,9 @@ TEST(Keyframe, PointsFromExactDisparityReprojectAndLieOnTheSurface) {
   ExtractKeyframeFeatures(frame.left, frame.disparity_px, calib, KeyframeConfig{}, &kf);
   ExpectPointsOnGround(kf, calib, 0.002, 500);
   for (const auto& p : kf.p_cam)
-    if (p) EXPECT_LE(p->z(), KeyframeConfig{}.max_depth_m) << "3D point beyond max depth";
+    if (p) {
+      EXPECT_LE(p->z(), KeyframeConfig{}.max_depth_m) << "3D point beyond max depth";
+    }
 }
 
 TEST(Keyframe, PointsFromSgmDisparityReprojectAndLieOnTheSurface) {
