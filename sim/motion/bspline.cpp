@@ -7,8 +7,8 @@
 namespace regolith::sim::motion {
 namespace {
 
-constexpr int kP = QuinticBSpline::kDegree;
-constexpr int kDers = 2;
+constexpr int kP = 5;  // quintic
+constexpr int kDers = 3;
 
 // Non-zero basis functions N_{span-p..span, p}(u) and their derivatives up to kDers
 // (Piegl & Tiller A2.3).
@@ -62,8 +62,9 @@ void BasisDerivatives(int span, double u, const std::vector<double>& knots,
 
 }  // namespace
 
-QuinticBSpline::QuinticBSpline(double length, int intervals,
-                               const std::function<Vector6d(double)>& f)
+template <int Dim>
+QuinticBSpline<Dim>::QuinticBSpline(double length, int intervals, const std::function<Vector(double)>& f,
+                                    const SplineOptions& options)
     : length_(length), knot_step_(length / intervals), intervals_(intervals) {
   assert(length > 0.0 && intervals >= 1);
   // Clamped knot vector: p+1 zeros, the interior knots, p+1 copies of the length.
@@ -71,35 +72,45 @@ QuinticBSpline::QuinticBSpline(double length, int intervals,
   for (int j = 0; j <= intervals; ++j) knots_.push_back(j == intervals ? length : j * knot_step_);
   knots_.insert(knots_.end(), kP, length);
   const int count = intervals + kP;
-  control_.resize(count);
+  std::vector<double> greville(count);
+  std::vector<Vector> samples(count);
   for (int i = 0; i < count; ++i) {
-    double greville = 0.0;
-    for (int j = 1; j <= kP; ++j) greville += knots_[i + j];
-    control_[i] = f(std::clamp(greville / kP, 0.0, length));
+    double sum = 0.0;
+    for (int j = 1; j <= kP; ++j) sum += knots_[i + j];
+    greville[i] = std::clamp(sum / kP, 0.0, length);
+    samples[i] = f(greville[i]);
   }
-  // A clamped spline leaves its ends along P1 − P0; with P1 = f(ξ1) that is a chord, not the
-  // tangent, which would show as side slip where drives start and stop. Use the end derivatives
-  // instead (one-sided second-order differences); linear f is still reproduced exactly.
-  const double step = 1e-3 * knot_step_, greville1 = knot_step_ / kP;
-  const Vector6d slope0 = (-3.0 * control_[0] + 4.0 * f(step) - f(2.0 * step)) / (2.0 * step);
-  const Vector6d slope1 =
-      (3.0 * control_[count - 1] - 4.0 * f(length - step) + f(length - 2.0 * step)) / (2.0 * step);
-  control_[1] = control_[0] + greville1 * slope0;
-  control_[count - 2] = control_[count - 1] - greville1 * slope1;
+  control_ = samples;
+  if (options.exact_end_slopes) {
+    // A clamped spline leaves its ends along P1 − P0; with P1 = f(ξ1) that is a chord, not the
+    // tangent. Use the end derivatives (one-sided second-order differences) instead; linear f is
+    // still reproduced exactly.
+    const double step = 1e-3 * knot_step_, greville1 = knot_step_ / kP;
+    const Vector slope0 = (-3.0 * samples[0] + 4.0 * f(step) - f(2.0 * step)) / (2.0 * step);
+    const Vector slope1 =
+        (3.0 * samples[count - 1] - 4.0 * f(length - step) + f(length - 2.0 * step)) / (2.0 * step);
+    control_[1] = control_[0] + greville1 * slope0;
+    control_[count - 2] = control_[count - 1] - greville1 * slope1;
+  }
 }
 
-void QuinticBSpline::Evaluate(double u, Vector6d* value, Vector6d* d1, Vector6d* d2) const {
+template <int Dim>
+void QuinticBSpline<Dim>::Evaluate(double u, Vector* value, Vector* d1, Vector* d2, Vector* d3) const {
   u = std::clamp(u, 0.0, length_);
   const int interval = std::min(static_cast<int>(u / knot_step_), intervals_ - 1);
   const int span = kP + interval;
   double ders[kDers + 1][kP + 1];
   BasisDerivatives(span, u, knots_, ders);
-  Vector6d out[kDers + 1] = {Vector6d::Zero(), Vector6d::Zero(), Vector6d::Zero()};
-  for (int k = 0; k <= kDers; ++k)
-    for (int j = 0; j <= kP; ++j) out[k] += ders[k][j] * control_[span - kP + j];
-  if (value) *value = out[0];
-  if (d1) *d1 = out[1];
-  if (d2) *d2 = out[2];
+  Vector* outputs[kDers + 1] = {value, d1, d2, d3};
+  for (int k = 0; k <= kDers; ++k) {
+    if (!outputs[k]) continue;
+    Vector sum = Vector::Zero();
+    for (int j = 0; j <= kP; ++j) sum += ders[k][j] * control_[span - kP + j];
+    *outputs[k] = sum;
+  }
 }
+
+template class QuinticBSpline<3>;
+template class QuinticBSpline<6>;
 
 }  // namespace regolith::sim::motion

@@ -62,6 +62,7 @@ struct BodyState {
   Eigen::Vector3d v_world;        ///< velocity [m/s]
   Eigen::Vector3d a_world;        ///< acceleration (no gravity) [m/s²]
   Eigen::Vector3d omega_body;     ///< angular velocity in the body frame [rad/s]
+  Eigen::Vector3d alpha_body;     ///< angular acceleration in the body frame [rad/s²]
   int segment = 0;                ///< index of the path segment being executed
 };
 

@@ -51,12 +51,13 @@ TEST(TerrainFollow, RollAndPitchFollowATiltedPlane) {
     worst_all = std::max(worst_all, angle);
     if (std::abs(s.omega_body.z()) < 1e-12) worst_line = std::max(worst_line, angle);
   }
-  std::cout << "[ measured ] body z vs plane normal: " << worst_line << " rad on lines and stops, "
-            << worst_all << " rad anywhere (arcs, turns)\n";
-  EXPECT_LT(worst_line, 1e-6) << "exact where the heading is constant";
-  EXPECT_LT(worst_all, 1e-4) << "within the spline's smoothing while the heading changes";
   const double wheels = MaxWheelError(trajectory, ground);
-  EXPECT_LT(wheels, 1e-4) << "wheels on the tilted plane";
+  std::cout << "[ measured ] body z vs plane normal: " << worst_line << " rad on lines and stops, "
+            << worst_all << " rad anywhere (arcs, turns in place); wheel height error " << wheels << " m\n";
+  // Exact up to the float heights of the grid: the contact plane's world gradient is constant on
+  // a plane, whatever the yaw does.
+  EXPECT_LT(worst_all, 1e-6) << "roll/pitch follow the plane on lines, arcs and turns in place";
+  EXPECT_LT(wheels, 1e-6) << "all four wheels on the tilted plane";
 }
 
 TEST(TerrainFollow, RestingPoseOnAPlaneIsExact) {
@@ -69,9 +70,12 @@ TEST(TerrainFollow, RestingPoseOnAPlaneIsExact) {
     const Eigen::Vector3d n = Eigen::Vector3d(-gx, -gy, 1.0).normalized();
     EXPECT_LT((R.col(2) - n).norm(), 1e-6) << "yaw " << yaw;
     EXPECT_NEAR(std::atan2(R(1, 0), R(0, 0)), yaw, 1e-12) << "yaw is kept";
-    const Eigen::Vector3d origin = q.head<3>();
-    EXPECT_LT((origin - Eigen::Vector3d(1.0, 2.0, gx + 2 * gy) - config.body_height_m * n).norm(), 1e-6)
-        << "body_height_m above the contact centre along the normal, yaw " << yaw;
+    EXPECT_LT((q.head<3>() - Eigen::Vector3d(1.0, 2.0, gx + 2 * gy)).norm(), 1e-6)
+        << "footprint centre on the plane, yaw " << yaw;
+    const BodyState body = motion::BodyFromChannels(q, motion::Vector6d::Zero(), motion::Vector6d::Zero(),
+                                                    config.body_height_m);
+    EXPECT_LT((body.T_world_body.translation() - q.head<3>() - config.body_height_m * n).norm(), 1e-6)
+        << "body origin body_height_m above the centre along the normal, yaw " << yaw;
   }
 }
 

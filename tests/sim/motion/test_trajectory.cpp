@@ -35,7 +35,7 @@ TEST(Trajectory, FiniteDifferencesMatchAnalyticDerivatives) {
   const terrain::Heightfield ground = motion_test::MakeGround(motion_test::Undulating);
   const Trajectory trajectory(motion_test::RealisticPath(), ground);
   const int64_t h = kMs;  // central differences over ±1 ms
-  double worst_v = 0.0, worst_a = 0.0, worst_w = 0.0;
+  double worst_v = 0.0, worst_a = 0.0, worst_w = 0.0, worst_alpha = 0.0;
   for (int64_t t = 2 * h; t < trajectory.duration_ns() - 2 * h; t += 37 * kMs) {
     const BodyState m = trajectory.At(t - h), c = trajectory.At(t), p = trajectory.At(t + h);
     const Eigen::Vector3d v_fd = (p.T_world_body.translation() - m.T_world_body.translation()) / 2e-3;
@@ -44,12 +44,14 @@ TEST(Trajectory, FiniteDifferencesMatchAnalyticDerivatives) {
     worst_v = std::max(worst_v, (v_fd - c.v_world).norm());
     worst_a = std::max(worst_a, (a_fd - c.a_world).norm());
     worst_w = std::max(worst_w, (w_fd - c.omega_body).norm());
+    worst_alpha = std::max(worst_alpha, ((p.omega_body - m.omega_body) / 2e-3 - c.alpha_body).norm());
   }
   std::cout << "[ measured ] max |FD - analytic|: v " << worst_v << " m/s, a " << worst_a
-            << " m/s², ω " << worst_w << " rad/s\n";
+            << " m/s², ω " << worst_w << " rad/s, ω̇ " << worst_alpha << " rad/s²\n";
   EXPECT_LT(worst_v, 1e-6) << "velocity is the derivative of position";
   EXPECT_LT(worst_a, 1e-5) << "acceleration is the derivative of velocity";
   EXPECT_LT(worst_w, 1e-5) << "ω_body is the derivative of the attitude";
+  EXPECT_LT(worst_alpha, 1e-4) << "alpha_body is the derivative of ω_body";
 }
 
 // Largest change of a and ω between samples `step` apart over the whole trajectory.
@@ -145,7 +147,7 @@ TEST(Trajectory, HeadingFollowsTheTangentOnCircleAndFigureEight) {
   }
   std::cout << "[ measured ] side slip " << max_slip << " rad, circle radius error " << max_radius_error
             << " m\n";
-  EXPECT_LT(max_slip, 1e-2) << "body x follows the path tangent";
+  EXPECT_LT(max_slip, 1e-6) << "body x follows the path tangent";
   EXPECT_LT(max_radius_error, 2e-3) << "the circle keeps its radius";
   EXPECT_LE(max_yaw_rate, config.max_yaw_rate_rps * 1.05);
   const BodyState end = trajectory.At(trajectory.duration_ns());
