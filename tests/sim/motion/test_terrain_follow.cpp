@@ -12,26 +12,38 @@ namespace {
 
 constexpr int64_t kMs = 1000000;
 
-// Largest |wheel contact z − ground z| along the trajectory [m].
-double MaxWheelError(const Trajectory& trajectory, const terrain::Heightfield& ground) {
+// Largest |wheel contact z − ground z| along the trajectory [m]; *beyond_twist = the largest
+// part of it not explained by the ground's twist (a rigid body on four points cannot touch a
+// twisted surface with all of them: the best plane misses each by |z_fl − z_fr − z_rl + z_rr|/4).
+double MaxWheelError(const Trajectory& trajectory, const terrain::Heightfield& ground,
+                     double* beyond_twist = nullptr) {
   const auto wheels = motion::WheelContactsBody(trajectory.config());
-  double worst = 0.0;
+  double worst = 0.0, worst_beyond = 0.0;
   for (int64_t t = 0; t <= trajectory.duration_ns(); t += 20 * kMs) {
     const Eigen::Isometry3d T = trajectory.At(t).T_world_body;
-    for (const Eigen::Vector3d& wheel : wheels) {
-      const Eigen::Vector3d p = T * wheel;
-      worst = std::max(worst, std::abs(p.z() - ground.HeightAt(p.x(), p.y())));
+    double error[4], z[4];
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d p = T * wheels[k];
+      z[k] = ground.HeightAt(p.x(), p.y());
+      error[k] = std::abs(p.z() - z[k]);
+      worst = std::max(worst, error[k]);
     }
+    const double twist = std::abs(z[0] - z[1] - z[2] + z[3]) / 4.0;
+    for (double e : error) worst_beyond = std::max(worst_beyond, e - twist);
   }
+  if (beyond_twist) *beyond_twist = worst_beyond;
   return worst;
 }
 
 TEST(TerrainFollow, WheelsStayOnUndulatingGround) {
   const terrain::Heightfield ground = motion_test::MakeGround(motion_test::Undulating);
   const Trajectory trajectory(motion_test::RealisticPath(), ground);
-  const double worst = MaxWheelError(trajectory, ground);
-  std::cout << "[ measured ] max wheel contact height error on undulating ground: " << worst << " m\n";
+  double beyond_twist = 0.0;
+  const double worst = MaxWheelError(trajectory, ground, &beyond_twist);
+  std::cout << "[ measured ] max wheel contact height error on undulating ground: " << worst
+            << " m, of which beyond the ground's twist (smoothing): " << beyond_twist << " m\n";
   EXPECT_LT(worst, 0.01) << "wheel contact height error";
+  EXPECT_LT(beyond_twist, 0.002) << "the spline smoothing adds little to the rigid-footprint misfit";
 }
 
 TEST(TerrainFollow, RollAndPitchFollowATiltedPlane) {

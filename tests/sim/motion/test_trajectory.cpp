@@ -221,3 +221,59 @@ TEST(Trajectory, RevisitWithLateralAndHeadingOffsetInReverse) {
 
 }  // namespace
 }  // namespace regolith::sim
+
+namespace regolith::sim {
+namespace {
+
+TEST(Trajectory, RevisitOfWaypointsWithLateralOffsetKeepsParallelLines) {
+  PathConfig config;
+  PathSegment corner = Segment(Kind::kWaypoints);
+  corner.waypoints = {{5.0, 0.0}, {5.0, 5.0}};
+  PathSegment back = Segment(Kind::kLine);
+  back.to = {0.0, 3.0};
+  PathSegment revisit = Segment(Kind::kRevisit);
+  revisit.revisit_segment = 0;
+  revisit.lateral_offset_m = -0.5;  // to the right of the original
+  config.segments = {corner, back, revisit};
+  const Trajectory trajectory(config, Flat());
+  int on_first = 0, on_second = 0;
+  for (int64_t t = 0; t <= trajectory.duration_ns(); t += 50 * kMs) {
+    const BodyState s = trajectory.At(t);
+    const Eigen::Vector3d p = s.T_world_body.translation();
+    if (s.segment != 2 || s.v_world.norm() < 0.15) continue;  // cruising on the revisit (or transit)
+    if (std::abs(s.v_world.y()) < 1e-9 && s.v_world.x() > 0.0 && p.x() < 4.0) {
+      ++on_first;
+      EXPECT_NEAR(p.y(), -0.5, 1e-9) << "first leg, 0.5 m to the right; x " << p.x();
+    } else if (std::abs(s.v_world.x()) < 1e-9 && s.v_world.y() > 0.0 && p.y() > 1.0) {
+      ++on_second;
+      EXPECT_NEAR(p.x(), 5.5, 1e-9) << "second leg, 0.5 m to the right; y " << p.y();
+    }
+  }
+  EXPECT_GT(on_first, 50);
+  EXPECT_GT(on_second, 50);
+}
+
+TEST(Trajectory, RevisitOfACircleWithOffsetChangesItsRadius) {
+  PathConfig config;
+  config.start = {2.0, 0.0};
+  config.start_heading_rad = M_PI / 2;
+  PathSegment circle = Segment(Kind::kCircle);
+  circle.radius_m = 2.0;
+  PathSegment revisit = Segment(Kind::kRevisit);
+  revisit.revisit_segment = 0;
+  revisit.lateral_offset_m = 0.5;  // to the left, towards the centre of a ccw circle
+  config.segments = {circle, revisit};
+  const Trajectory trajectory(config, Flat());
+  double max_error = 0.0;
+  for (int64_t t = 0; t <= trajectory.duration_ns(); t += 50 * kMs) {
+    const BodyState s = trajectory.At(t);
+    if (s.segment != 1 || s.v_world.norm() < 0.1 || std::abs(s.omega_body.z()) < 0.05) continue;  // not the transit
+    max_error = std::max(max_error, std::abs(s.T_world_body.translation().head<2>().norm() - 1.5));
+  }
+  EXPECT_LT(max_error, 2e-3) << "the revisit runs on the circle of radius 1.5 m";
+  EXPECT_NEAR(trajectory.DistanceAt(trajectory.duration_ns()), 2 * M_PI * 2.0 + 0.5 + 2 * M_PI * 1.5, 1e-6)
+      << "circle, 0.5 m transit inwards, smaller circle";
+}
+
+}  // namespace
+}  // namespace regolith::sim
