@@ -4,6 +4,7 @@
 
 #include <ceres/loss_function.h>
 #include <ceres/manifold.h>
+#include <ceres/product_manifold.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
 
@@ -42,6 +43,7 @@ bool PoseGraphConfig::IsValid(std::string* why) const {
   if (!(cauchy_scale > 0.0)) msg << "backend.cauchy_scale must be > 0, got " << cauchy_scale;
   else if (max_iterations < 1) msg << "backend.max_iterations must be ≥ 1, got " << max_iterations;
   else if (!(function_tolerance > 0.0)) msg << "backend.function_tolerance must be > 0, got " << function_tolerance;
+  else if (!(initial_trust_region_radius > 0.0)) msg << "backend.initial_trust_region_radius must be > 0, got " << initial_trust_region_radius;
   else if (num_threads < 1) msg << "backend.num_threads must be ≥ 1, got " << num_threads;
   else return true;
   if (why) *why = msg.str();
@@ -49,7 +51,9 @@ bool PoseGraphConfig::IsValid(std::string* why) const {
 }
 
 PoseGraph::PoseGraph(const PoseGraphConfig& config)
-    : config_(config), quaternion_manifold_(std::make_unique<ceres::EigenQuaternionManifold>()) {
+    : config_(config),
+      pose_manifold_(std::make_unique<
+                     ceres::ProductManifold<ceres::EigenQuaternionManifold, ceres::EuclideanManifold<3>>>()) {
   std::string why;
   if (!config_.IsValid(&why)) Fail(why);
   ceres::Problem::Options options;
@@ -65,15 +69,13 @@ void PoseGraph::AddNode(int64_t id, NodeKind kind, const Eigen::Isometry3d& T_wo
   if (!T_world_node.matrix().allFinite()) Fail("node " + std::to_string(id) + " has a non-finite pose");
   Node& node = nodes_[id];
   node.kind = kind;
-  Eigen::Map<Eigen::Vector3d>(node.p) = T_world_node.translation();
-  Eigen::Map<Eigen::Quaterniond>(node.q) = Eigen::Quaterniond(T_world_node.linear()).normalized();
-  problem_->AddParameterBlock(node.p, 3);
-  problem_->AddParameterBlock(node.q, 4, quaternion_manifold_.get());
+  Eigen::Map<Eigen::Quaterniond>(node.x) = Eigen::Quaterniond(T_world_node.linear()).normalized();
+  Eigen::Map<Eigen::Vector3d>(node.x + 4) = T_world_node.translation();
+  problem_->AddParameterBlock(node.x, 7, pose_manifold_.get());
   if (!has_fixed_node_) {
     // Gauge: a pose graph of relative constraints is invariant to a global SE(3) transform;
     // holding the first node constant removes those 6 degrees of freedom.
-    problem_->SetParameterBlockConstant(node.p);
-    problem_->SetParameterBlockConstant(node.q);
+    problem_->SetParameterBlockConstant(node.x);
     fixed_node_ = id;
     has_fixed_node_ = true;
   }
@@ -108,7 +110,7 @@ void PoseGraph::AddResidualBlock(int edge_id) {
       RelativePoseError::Create(edge.T_from_to, RelativePoseError::SqrtInformation(edge.cov));
   // Odometry and keyframe-in-submap edges come from the (trusted) odometry: quadratic cost.
   ceres::LossFunction* loss = IsLoop(edge.kind) ? new ceres::CauchyLoss(config_.cauchy_scale) : nullptr;
-  blocks_[edge_id] = problem_->AddResidualBlock(cost, loss, a.p, a.q, b.p, b.q);
+  blocks_[edge_id] = problem_->AddResidualBlock(cost, loss, a.x, b.x);
 }
 
 void PoseGraph::SetEdgeEnabled(int edge_id, bool enabled) {
@@ -135,6 +137,7 @@ OptimizeSummary PoseGraph::Optimize() {
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = config_.max_iterations;
   options.function_tolerance = config_.function_tolerance;
+  options.initial_trust_region_radius = config_.initial_trust_region_radius;
   options.num_threads = config_.num_threads;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
@@ -164,8 +167,8 @@ const PoseGraph::Node& PoseGraph::GetNode(int64_t id) const {
 Eigen::Isometry3d PoseGraph::Pose(int64_t id) const {
   const Node& node = GetNode(id);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::Map<const Eigen::Quaterniond>(node.q).normalized().toRotationMatrix();
-  T.translation() = Eigen::Map<const Eigen::Vector3d>(node.p);
+  T.linear() = Eigen::Map<const Eigen::Quaterniond>(node.x).normalized().toRotationMatrix();
+  T.translation() = Eigen::Map<const Eigen::Vector3d>(node.x + 4);
   return T;
 }
 
@@ -192,7 +195,7 @@ EdgeResidual PoseGraph::Residual(int edge_id) const {
   const RelativePoseError error(edge.T_from_to, Matrix6d::Identity());
   EdgeResidual out;
   out.edge_id = edge_id;
-  error(a.p, a.q, b.p, b.q, out.error.data());
+  error(a.x, b.x, out.error.data());
   out.chi2 = out.error.dot(edge.cov.ldlt().solve(out.error));
   if (IsLoop(edge.kind)) {
     const double c2 = config_.cauchy_scale * config_.cauchy_scale;

@@ -39,7 +39,11 @@ struct PoseGraphConfig {
   /// with 3–5σ innovation half-closed on the synthetic square; c = 2 closed all 30 seeds.
   double cauchy_scale = 2.0;
   int max_iterations = 50;           ///< Levenberg–Marquardt iterations per Optimize() [-]
-  double function_tolerance = 1e-9;  ///< stop when the relative cost change is below this [-]
+  double function_tolerance = 1e-6;  ///< stop when the relative cost change is below this [-]
+  /// Levenberg–Marquardt initial trust-region radius [-]. Large: near Gauss–Newton steps from
+  /// the warm start (the first loop closure at 1000 submaps took 11 instead of 18 iterations
+  /// than with Ceres' default 1e4); LM still rejects steps that raise the cost.
+  double initial_trust_region_radius = 1e8;
   int num_threads = 1;               ///< Ceres threads [-]
   bool IsValid(std::string* why) const;
 };
@@ -108,15 +112,14 @@ class PoseGraph {
  private:
   struct Node {
     NodeKind kind = NodeKind::kSubmap;
-    double p[3] = {0, 0, 0};     ///< p_world_node [m]
-    double q[4] = {0, 0, 0, 1};  ///< q_world_node, Eigen order [x, y, z, w]
+    double x[7] = {0, 0, 0, 1, 0, 0, 0};  ///< [q_world_node (x, y, z, w); p_world_node [m]]
   };
   Node& GetNode(int64_t id);
   const Node& GetNode(int64_t id) const;
   void AddResidualBlock(int edge_id);
 
   PoseGraphConfig config_;
-  std::unique_ptr<ceres::Manifold> quaternion_manifold_;
+  std::unique_ptr<ceres::Manifold> pose_manifold_;
   std::unique_ptr<ceres::Problem> problem_;
   std::map<int64_t, Node> nodes_;  // std::map: stable addresses for Ceres parameter blocks
   int64_t fixed_node_ = -1;

@@ -1,9 +1,10 @@
 #pragma once
 // Residual of one relative-pose constraint between two pose-graph nodes a and b.
 //
-// Each node is stored as a world position p_w (3 doubles) and an orientation quaternion
-// q_w (4 doubles in Eigen's memory order [x, y, z, w], on ceres::EigenQuaternionManifold),
-// so that T_world_node = (R(q_w), p_w). The constraint measures T_a_b with covariance Σ of
+// Each node is one parameter block of 7 doubles [q_w (4, Eigen memory order x, y, z, w);
+// p_w (3)] on ceres::ProductManifold<EigenQuaternionManifold, EuclideanManifold<3>>, so that
+// T_world_node = (R(q_w), p_w). One block per node (rather than separate q and p blocks) halves
+// the block count of the sparse normal equations. The constraint measures T_a_b with covariance Σ of
 // a right perturbation in tangent order [rotation, translation] (slam/common/se3.h):
 //
 //     T_a_b^meas = T_a_b^true · Exp(n),   n ~ N(0, Σ).
@@ -41,13 +42,13 @@ class RelativePoseError {
     q_ab_meas_.normalize();
   }
 
+  /// pose_a, pose_b: [qx, qy, qz, qw, px, py, pz] of T_world_a, T_world_b.
   template <typename T>
-  bool operator()(const T* const p_a_ptr, const T* const q_a_ptr, const T* const p_b_ptr,
-                  const T* const q_b_ptr, T* residuals_ptr) const {
-    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_a(p_a_ptr);
-    Eigen::Map<const Eigen::Quaternion<T>> q_a(q_a_ptr);
-    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_b(p_b_ptr);
-    Eigen::Map<const Eigen::Quaternion<T>> q_b(q_b_ptr);
+  bool operator()(const T* const pose_a, const T* const pose_b, T* residuals_ptr) const {
+    Eigen::Map<const Eigen::Quaternion<T>> q_a(pose_a);
+    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_a(pose_a + 4);
+    Eigen::Map<const Eigen::Quaternion<T>> q_b(pose_b);
+    Eigen::Map<const Eigen::Matrix<T, 3, 1>> p_b(pose_b + 4);
 
     const Eigen::Quaternion<T> q_a_inverse = q_a.conjugate();
     const Eigen::Quaternion<T> q_ab_est = q_a_inverse * q_b;
@@ -66,7 +67,7 @@ class RelativePoseError {
   /// sqrt_information = upper-triangular S with SᵀS = Σ⁻¹ (see SqrtInformation()).
   static ceres::CostFunction* Create(const Eigen::Isometry3d& T_a_b_meas,
                                      const Matrix6d& sqrt_information) {
-    return new ceres::AutoDiffCostFunction<RelativePoseError, 6, 3, 4, 3, 4>(
+    return new ceres::AutoDiffCostFunction<RelativePoseError, 6, 7, 7>(
         new RelativePoseError(T_a_b_meas, sqrt_information));
   }
 

@@ -128,8 +128,7 @@ Candidate CandidateQueue::Score(const SubmapFootprint& query, const SubmapFootpr
   const double sigma2 = std::max(0.0, MaxEigenvalue(cov.bottomRightCorner<3, 3>())) +
                         std::max(0.0, MaxEigenvalue(cov.topLeftCorner<3, 3>())) * match.radius_m * match.radius_m;
   c.radius_m = config_.match_radius_m + std::min(config_.sigma_scale * std::sqrt(sigma2), config_.max_inflation_m);
-  // Bounding spheres further apart than the radius cannot overlap.
-  if (c.T_query_match.T.translation().norm() > query.radius_m + match.radius_m + c.radius_m) return c;
+  if (!SpheresWithin(query, match, c.radius_m)) return c;  // cannot overlap
   // The fraction relative to either submap, whichever is larger: a short submap wholly inside a
   // long one overlaps fully even though it covers little of the long one.
   const double q_in_m = OverlapFraction(query.cells_submap, match.cells_submap, c.T_query_match.T, c.radius_m);
@@ -138,12 +137,29 @@ Candidate CandidateQueue::Score(const SubmapFootprint& query, const SubmapFootpr
   return c;
 }
 
+bool CandidateQueue::SpheresWithin(const SubmapFootprint& a, const SubmapFootprint& b, double radius_m) {
+  const double d = (a.T_world_submap.translation() - b.T_world_submap.translation()).norm();
+  return d <= a.radius_m + b.radius_m + radius_m;
+}
+
+bool CandidateQueue::Eligible(const SubmapFootprint& query, int64_t old_id) const {
+  return old_id < query.id && query.id - old_id >= config_.min_separation;  // older, non-adjacent
+}
+
+std::vector<int64_t> CandidateQueue::PossibleMatches(const SubmapFootprint& submap) const {
+  std::vector<int64_t> ids;
+  const double reach = config_.match_radius_m + config_.max_inflation_m;
+  for (const auto& [id, old] : submaps_)
+    if (Eligible(submap, id) && SpheresWithin(submap, old, reach)) ids.push_back(id);
+  return ids;
+}
+
 std::vector<Candidate> CandidateQueue::AddSubmap(const SubmapFootprint& submap,
                                                  const std::map<int64_t, Matrix6d>& cov_new_old) {
   if (submaps_.count(submap.id)) throw std::invalid_argument("CandidateQueue: submap " + std::to_string(submap.id) + " added twice");
   std::vector<Candidate> scored;
   for (const auto& [id, old] : submaps_) {
-    if (id >= submap.id || submap.id - id < config_.min_separation) continue;  // older, non-adjacent only
+    if (!Eligible(submap, id)) continue;
     const auto it = cov_new_old.find(id);
     const Candidate c = Score(submap, old, it == cov_new_old.end() ? Matrix6d::Zero() : it->second);
     if (c.score >= config_.min_score && c.score > 0.0) queue_.push(c);

@@ -58,6 +58,10 @@ class CandidateQueue {
  public:
   explicit CandidateQueue(const CandidateConfig& config = {});
 
+  /// Older non-adjacent submaps that could overlap `submap` even at the maximum inflation
+  /// (bounding spheres within r₀ + r_max): the ids to ask the graph covariances for, so that
+  /// the marginals are computed for a few nearby submaps rather than the whole map.
+  std::vector<int64_t> PossibleMatches(const SubmapFootprint& submap) const;
   /// Scores a finished submap against all older non-adjacent ones and queues those above the
   /// threshold. cov_new_old[id] is the covariance of T_new_old from the graph (missing id: no
   /// inflation). Returns every scored pair (queued or not), in ascending id of the older submap.
@@ -76,6 +80,8 @@ class CandidateQueue {
     bool operator()(const Candidate& a, const Candidate& b) const;
   };
   Candidate Score(const SubmapFootprint& query, const SubmapFootprint& match, const Matrix6d& cov) const;
+  bool Eligible(const SubmapFootprint& query, int64_t old_id) const;
+  static bool SpheresWithin(const SubmapFootprint& a, const SubmapFootprint& b, double radius_m);
 
   CandidateConfig config_;
   std::map<int64_t, SubmapFootprint> submaps_;

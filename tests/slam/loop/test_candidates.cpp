@@ -115,6 +115,16 @@ TEST(CandidateQueue, RotationUncertaintyInflatesByTheLeverArm) {
   EXPECT_NEAR(scored[0].radius_m, queue.config().match_radius_m + 2.0 * 0.1 * R, 1e-6);
 }
 
+TEST(CandidateQueue, PossibleMatchesAreNearbyOlderNonAdjacentSubmaps) {
+  CandidateQueue queue;
+  for (int k = 0; k < 2 * kPerPass - 1; ++k) queue.AddSubmap(Footprint(k, TrueSubmapPose(k)), {});
+  const std::vector<int64_t> ids = queue.PossibleMatches(Footprint(11, TrueSubmapPose(11)));
+  // Submap 11 has its origin at (5, 1) and a radius ≈ 5.4 m like every strip; with the reach
+  // r₀ + r_max = 3.3 m, origins within ≈ 14.1 m qualify: outbound 0–3 (x = 0, 5, 10, 15) and
+  // return 9 (x = 15); 4 and 8 (x = 20) are 15 m away and 10 is adjacent in time.
+  EXPECT_EQ(ids, (std::vector<int64_t>{0, 1, 2, 3, 9}));
+}
+
 TEST(CandidateQueue, FootprintVoxelizesAndBoundsRadius) {
   const std::vector<Eigen::Vector3f> pts{{0.01f, 0.01f, 0.01f}, {0.02f, 0.03f, 0.04f}, {1.05f, 0.0f, 0.0f}};
   const SubmapFootprint fp = MakeFootprint(4, Eigen::Isometry3d::Identity(), pts, 0.1);

@@ -97,16 +97,30 @@ void BM_RelativeCovariancesNewestToAll(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(f->graph->ComputeRelativeCovariances(n - 1, ids).ok);
 }
 
+// What the pipeline does per finished submap: covariances only to the submaps within reach
+// (CandidateQueue::PossibleMatches), here the 10 nearest older ones in id.
+void BM_RelativeCovariancesTenNearby(benchmark::State& state) {
+  const int n = state.range(0);
+  auto f = MakeFixture(n, true);
+  std::vector<int64_t> ids;
+  for (int i = n - 12; i < n - 2; ++i) ids.push_back(i);
+  for (auto _ : state) benchmark::DoNotOptimize(f->graph->ComputeRelativeCovariances(n - 1, ids).ok);
+}
+
 BENCHMARK(BM_ResidualPass)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_UpdateAfterLoop)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FirstLoopClosure)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_RelativeCovariancesNewestToAll)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RelativeCovariancesTenNearby)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 // Collects real times so that ratios against the baseline can be printed after the table.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
   void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& r : runs) ms_[r.benchmark_name()] = r.GetAdjustedRealTime();  // in the run's unit (ms)
+    for (const Run& r : runs) {  // in the run's unit (ms)
+      ms_[r.benchmark_name()] = r.GetAdjustedRealTime();
+      cpu_ms_[r.benchmark_name()] = r.GetAdjustedCPUTime();
+    }
     ConsoleReporter::ReportRuns(runs);
   }
   void PrintRatios() const {
@@ -114,25 +128,30 @@ class RatioReporter : public benchmark::ConsoleReporter {
     for (const char* n : {"100", "1000"}) {
       const std::string suffix = std::string("/") + n;
       const double base = Get("BM_ResidualPass" + suffix);
-      for (const char* b : {"BM_UpdateAfterLoop", "BM_FirstLoopClosure", "BM_RelativeCovariancesNewestToAll"}) {
+      for (const char* b : {"BM_UpdateAfterLoop", "BM_FirstLoopClosure", "BM_RelativeCovariancesNewestToAll",
+                            "BM_RelativeCovariancesTenNearby"}) {
         const std::string name = std::string(b) + suffix;
         const double t = Get(name);
         if (t > 0 && base > 0) std::printf("  %-40s %9.3f ms = %8.1f x residual pass (%.3f ms)\n", name.c_str(), t, t / base, base);
       }
     }
     const double u100 = Get("BM_UpdateAfterLoop/100"), u1000 = Get("BM_UpdateAfterLoop/1000");
+    const double c1000 = Get("BM_UpdateAfterLoop/1000", cpu_ms_);
     if (u100 > 0 && u1000 > 0)
-      std::printf("  update 1000 / update 100 submaps: %.1f x; target ≤ 50 ms at 1000: %s\n", u1000 / u100,
-                  u1000 <= 50.0 ? "met" : "NOT met");
+      std::printf("  update 1000 / update 100 submaps: %.1f x\n"
+                  "  target ≤ 50 ms per update at 1000: wall %.1f ms %s, CPU %.1f ms %s "
+                  "(wall > CPU when the machine is shared)\n",
+                  u1000 / u100, u1000, u1000 <= 50.0 ? "met" : "NOT met", c1000, c1000 <= 50.0 ? "met" : "NOT met");
   }
 
  private:
-  double Get(const std::string& name) const {
-    for (const auto& [k, v] : ms_)
+  double Get(const std::string& name) const { return Get(name, ms_); }
+  static double Get(const std::string& name, const std::map<std::string, double>& table) {
+    for (const auto& [k, v] : table)
       if (k.rfind(name, 0) == 0) return v;
     return -1.0;
   }
-  std::map<std::string, double> ms_;
+  std::map<std::string, double> ms_, cpu_ms_;
 };
 
 }  // namespace
