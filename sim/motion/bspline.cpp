@@ -111,6 +111,5 @@ void QuinticBSpline<Dim>::Evaluate(double u, Vector* value, Vector* d1, Vector* 
 }
 
 template class QuinticBSpline<3>;
-template class QuinticBSpline<6>;
 
 }  // namespace regolith::sim::motion
