@@ -1,0 +1,39 @@
+#pragma once
+// SLAM on a dataset folder (the `regolith slam` command and the scenario tests): EuRoC/ASL
+// reader -> odometry -> slam::Pipeline, and the run's outputs on disk.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenarios/slam_config_yaml.h"
+#include "slam/io/euroc_reader.h"
+#include "slam/io/output_writers.h"
+#include "slam/pipeline/pipeline.h"
+
+namespace regolith::scenarios {
+
+struct SlamRunResult {
+  std::unique_ptr<slam::Pipeline> pipeline;
+  std::vector<slam::io::StampedPose> odometry;  ///< raw odometry of every processed frame
+  int frames = 0;                               ///< frames given to the pipeline
+  int skipped = 0;                              ///< frames the pipeline rejected
+  double wall_s = 0.0;                          ///< wall-clock time of the run [s]
+};
+
+/// The odometry named in the settings; throws for one that is not available. `dataset`
+/// provides the ground truth SimulatedOdometry needs.
+std::unique_ptr<slam::Odometry> MakeOdometry(const SlamSettings& settings, const slam::io::EurocDataset& dataset);
+/// The matchers of the strategy; throws for strategies whose matcher is not implemented yet.
+std::vector<std::unique_ptr<slam::LoopMatcher>> MakeMatchers(slam::MatchingStrategy strategy);
+
+/// Runs the pipeline over the first `max_frames` frames (0 = all), IMU interleaved by time.
+/// `progress(done, total)` after every frame.
+SlamRunResult RunSlamOnDataset(const slam::io::EurocDataset& dataset, const SlamSettings& settings,
+                               int max_frames = 0, const std::function<void(int, int)>& progress = {});
+
+/// Writes trajectory.tum, submaps.csv, constraints.csv, map.ply, graph.g2o and config.yaml.
+void WriteSlamOutputs(const SlamRunResult& run, const SlamSettings& settings, const std::string& dataset_dir,
+                      const std::string& out_dir);
+
+}  // namespace regolith::scenarios

@@ -1,0 +1,29 @@
+#pragma once
+// The SLAM settings of a run, read from a scenario's `slam:` block or a `--config` file, and
+// written back with every value in effect (OUT/config.yaml). YAML stays at the edge: the SLAM
+// core only sees the structs.
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "slam/frontend/simulated_odometry.h"
+#include "slam/pipeline/pipeline_config.h"
+
+namespace regolith::scenarios {
+
+struct SlamSettings {
+  std::string odometry = "simulated";             ///< "simulated" | "vio"
+  slam::SimulatedOdometryConfig simulated_odometry;  ///< drift model of SimulatedOdometry
+  slam::PipelineConfig pipeline;                  ///< every stage of slam::Pipeline
+  bool IsValid(std::string* why) const;
+};
+
+/// Applies the overrides in `node` (a map; null = none) to *settings. Unknown keys, wrong
+/// types and out-of-range values throw ScenarioError "file:line: slam.key: ...".
+void ApplySlamOverrides(const YAML::Node& node, const std::string& file, SlamSettings* settings);
+/// Reads a YAML file whose root is the `slam:` map; throws naming the file if missing.
+SlamSettings ReadSlamSettingsFile(const std::string& path, SlamSettings defaults = {});
+/// Every value in effect, in the same key layout the parser accepts (angles in degrees).
+YAML::Node SlamSettingsToYaml(const SlamSettings& settings);
+
+}  // namespace regolith::scenarios

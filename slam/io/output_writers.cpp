@@ -1,0 +1,78 @@
+#include "slam/io/output_writers.h"
+
+#include <cinttypes>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace regolith::slam::io {
+namespace {
+
+std::ofstream OpenForWriting(const std::string& path, std::ios::openmode mode = std::ios::out) {
+  std::ofstream os(path, mode);
+  if (!os) throw std::runtime_error(path + ": cannot open for writing");
+  return os;
+}
+
+void CheckWritten(const std::ofstream& os, const std::string& path) {
+  if (!os) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace
+
+void WriteTum(const std::string& path, const std::vector<StampedPose>& poses) {
+  std::ofstream os = OpenForWriting(path);
+  os << "# timestamp[s] x y z qx qy qz qw\n";
+  char line[256];
+  for (const auto& pose : poses) {
+    const Eigen::Vector3d t = pose.T_world_body.translation();
+    const Eigen::Quaterniond q(pose.T_world_body.rotation());
+    const int64_t s = pose.t_ns / 1000000000, ns = pose.t_ns % 1000000000;
+    std::snprintf(line, sizeof(line), "%" PRId64 ".%09" PRId64 " %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", s, ns,
+                  t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
+    os << line;
+  }
+  CheckWritten(os, path);
+}
+
+std::vector<StampedPose> ReadTum(const std::string& path) {
+  std::ifstream is(path);
+  if (!is) throw std::runtime_error(path + ": cannot open");
+  std::vector<StampedPose> poses;
+  std::string text;
+  for (int line = 1; std::getline(is, text); ++line) {
+    if (text.empty() || text[0] == '#') continue;
+    std::istringstream ss(text);
+    std::string stamp;
+    double x, y, z, qx, qy, qz, qw;
+    if (!(ss >> stamp >> x >> y >> z >> qx >> qy >> qz >> qw)) {
+      throw std::runtime_error(path + ":" + std::to_string(line) + ": expected 8 numbers 't x y z qx qy qz qw'");
+    }
+    const size_t dot = stamp.find('.');
+    StampedPose p;
+    const std::string secs = stamp.substr(0, dot);
+    std::string frac = dot == std::string::npos ? "" : stamp.substr(dot + 1);
+    frac = (frac + "000000000").substr(0, 9);
+    p.t_ns = std::stoll(secs) * 1000000000 + std::stoll(frac);
+    p.T_world_body.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+    p.T_world_body.translation() = Eigen::Vector3d(x, y, z);
+    poses.push_back(p);
+  }
+  return poses;
+}
+
+void WritePly(const std::string& path, const std::vector<ColoredPoint>& points) {
+  std::ofstream os = OpenForWriting(path, std::ios::out | std::ios::binary);
+  os << "ply\nformat binary_little_endian 1.0\nelement vertex " << points.size()
+     << "\nproperty float x\nproperty float y\nproperty float z\n"
+        "property uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";
+  for (const auto& point : points) {
+    os.write(reinterpret_cast<const char*>(point.p.data()), 3 * sizeof(float));
+    const uint8_t rgb[3] = {point.grey, point.grey, point.grey};
+    os.write(reinterpret_cast<const char*>(rgb), 3);
+  }
+  CheckWritten(os, path);
+}
+
+}  // namespace regolith::slam::io
