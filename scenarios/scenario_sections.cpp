@@ -16,6 +16,7 @@ void ParseCraters(MapReader m, terrain::CraterConfig* c) {
   m.Get("max_diameter_m", &c->max_diameter_m, Bound::Positive());
   m.Get("depth_ratio", &c->depth_ratio, Bound::Closed(0.0, 1.0));
   m.Get("rim_ratio", &c->rim_ratio, Bound::Closed(0.0, 1.0));
+  m.Get("freshness_min", &c->freshness_min, Bound{0.0, 1.0, true, false});
   m.Finish();
 }
 
@@ -30,6 +31,8 @@ void ParseRocks(MapReader m, terrain::RockConfig* r) {
   m.Get("flattening", &r->flattening, Bound::Positive());
   m.Get("albedo_mean", &r->albedo_mean, Bound::Closed(0.0, 1.0));
   m.Get("albedo_spread", &r->albedo_spread, Bound::NonNegative());
+  m.Get("subdivisions", &r->subdivisions, Bound{0, 6});
+  m.GetDeg("max_tilt_deg", &r->max_tilt_rad, Bound::Closed(0.0, 90.0));
   m.Finish();
 }
 
@@ -40,6 +43,11 @@ void ParseAlbedo(MapReader m, terrain::AlbedoConfig* a) {
   m.Get("octaves", &a->octaves, Bound{1, 16});
   m.Get("speckle_scale_m", &a->speckle_scale_m, Bound::Positive());
   m.Get("speckle_contrast", &a->speckle_contrast, Bound::NonNegative());
+  m.Get("pebble_scale_m", &a->pebble_scale_m, Bound::Positive());
+  m.Get("pebble_density", &a->pebble_density, Bound::Closed(0.0, 1.0));
+  m.Get("pebble_contrast", &a->pebble_contrast, Bound::NonNegative());
+  m.Get("rock_scale_m", &a->rock_scale_m, Bound::Positive());
+  m.Get("rock_contrast", &a->rock_contrast, Bound::NonNegative());
   m.Finish();
 }
 
@@ -53,8 +61,7 @@ Eigen::Vector2d RequireVector2(MapReader& m, const std::string& key) {
 void ParseSegmentBody(MapReader m, Kind kind, int index, sim::PathSegment* s) {
   switch (kind) {
     case Kind::kLine: s->to = RequireVector2(m, "to"); break;
-    case Kind::kArc:
-      s->center = RequireVector2(m, "center");
+    case Kind::kArc:  // a tangent arc from the current pose: radius and sweep (+ = left)
       m.Get("radius_m", &s->radius_m, Bound::Positive());
       m.GetDeg("angle_deg", &s->angle_rad, Bound::Closed(-3600.0, 3600.0));
       break;
@@ -150,6 +157,7 @@ terrain::TerrainConfig ParseTerrain(MapReader m, uint64_t scenario_seed) {
   m.Get("relief_wavelength_m", &c.relief_wavelength_m, Bound::Positive());
   m.Get("roughness", &c.roughness, Bound::Closed(0.0, 1.0));
   m.Get("sky_ambient", &c.sky_ambient, Bound::NonNegative());
+  m.Get("wall_height_m", &c.wall_height_m, Bound::NonNegative());
   ParseCraters(m.Child("craters"), &c.craters);
   ParseRocks(m.Child("rocks"), &c.rocks);
   ParseAlbedo(m.Child("albedo"), &c.albedo);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 
@@ -23,7 +24,15 @@ std::string Num(double v) {
   }
   return buf;
 }
-std::string Deg(double rad) { return Num(rad * 180.0 / M_PI); }
+/// Degrees with the fewest digits that convert back to exactly `rad` (30, not 29.999999999999996).
+std::string Deg(double rad) {
+  char buf[40];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof(buf), "%.*g", precision, rad * 180.0 / M_PI);
+    if (std::strtod(buf, nullptr) * M_PI / 180.0 == rad) return buf;
+  }
+  return Num(rad * 180.0 / M_PI);
+}
 
 YAML::Emitter& Vec(YAML::Emitter& out, const double* v, int n) {
   out << YAML::Flow << YAML::BeginSeq;
@@ -37,7 +46,8 @@ void EmitTerrain(YAML::Emitter& out, const terrain::TerrainConfig& c) {
   out << YAML::Key << "seed" << YAML::Value << c.seed;
   for (auto [k, v] : {std::pair{"size_m", c.size_m}, {"resolution_m", c.resolution_m},
                       {"relief_m", c.relief_m}, {"relief_wavelength_m", c.relief_wavelength_m},
-                      {"roughness", c.roughness}, {"sky_ambient", c.sky_ambient}}) {
+                      {"roughness", c.roughness}, {"sky_ambient", c.sky_ambient},
+                      {"wall_height_m", c.wall_height_m}}) {
     out << YAML::Key << k << YAML::Value << Num(v);
   }
   const auto& cr = c.craters;
@@ -45,7 +55,8 @@ void EmitTerrain(YAML::Emitter& out, const terrain::TerrainConfig& c) {
   out << YAML::Key << "enabled" << YAML::Value << cr.enabled;
   for (auto [k, v] : {std::pair{"sfd_c", cr.sfd_c}, {"sfd_b", cr.sfd_b},
                       {"min_diameter_m", cr.min_diameter_m}, {"max_diameter_m", cr.max_diameter_m},
-                      {"depth_ratio", cr.depth_ratio}, {"rim_ratio", cr.rim_ratio}}) {
+                      {"depth_ratio", cr.depth_ratio}, {"rim_ratio", cr.rim_ratio},
+                      {"freshness_min", cr.freshness_min}}) {
     out << YAML::Key << k << YAML::Value << Num(v);
   }
   out << YAML::EndMap;
@@ -54,6 +65,8 @@ void EmitTerrain(YAML::Emitter& out, const terrain::TerrainConfig& c) {
   out << YAML::Key << "enabled" << YAML::Value << r.enabled;
   out << YAML::Key << "lunar_q" << YAML::Value << r.lunar_q;
   out << YAML::Key << "prototypes" << YAML::Value << r.prototypes;
+  out << YAML::Key << "subdivisions" << YAML::Value << r.subdivisions;
+  out << YAML::Key << "max_tilt_deg" << YAML::Value << Deg(r.max_tilt_rad);
   for (auto [k, v] : {std::pair{"k", r.k}, {"min_diameter_m", r.min_diameter_m},
                       {"max_diameter_m", r.max_diameter_m}, {"burial", r.burial},
                       {"flattening", r.flattening}, {"albedo_mean", double(r.albedo_mean)},
@@ -66,7 +79,10 @@ void EmitTerrain(YAML::Emitter& out, const terrain::TerrainConfig& c) {
   out << YAML::Key << "octaves" << YAML::Value << a.octaves;
   for (auto [k, v] : {std::pair{"mean", a.mean}, {"large_scale_m", a.large_scale_m},
                       {"large_contrast", a.large_contrast}, {"speckle_scale_m", a.speckle_scale_m},
-                      {"speckle_contrast", a.speckle_contrast}}) {
+                      {"speckle_contrast", a.speckle_contrast},
+                      {"pebble_scale_m", a.pebble_scale_m}, {"pebble_density", a.pebble_density},
+                      {"pebble_contrast", a.pebble_contrast}, {"rock_scale_m", a.rock_scale_m},
+                      {"rock_contrast", a.rock_contrast}}) {
     out << YAML::Key << k << YAML::Value << Num(v);
   }
   out << YAML::EndMap << YAML::EndMap;
@@ -123,7 +139,6 @@ void EmitSegment(YAML::Emitter& out, const sim::PathSegment& g) {
   switch (g.kind) {
     case Kind::kLine: out << YAML::Key << "to" << YAML::Value; Vec(out, g.to.data(), 2); break;
     case Kind::kArc:
-      out << YAML::Key << "center" << YAML::Value; Vec(out, g.center.data(), 2);
       out << YAML::Key << "radius_m" << YAML::Value << Num(g.radius_m);
       out << YAML::Key << "angle_deg" << YAML::Value << Deg(g.angle_rad);
       break;

@@ -99,7 +99,8 @@ YAML::Node MapReader::Lookup(const std::string& key) {
   known_.insert(key);
   if (!node_.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
   const YAML::Node& c = node_;
-  return c[key];
+  const YAML::Node n = c[key];  // const lookup: a missing key gives an invalid node
+  return n.IsDefined() ? n : YAML::Node(YAML::NodeType::Undefined);
 }
 
 int MapReader::LineOf(const std::string& key) const {

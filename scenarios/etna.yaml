@@ -1,0 +1,44 @@
+# Mirrors the paper's Mt. Etna sequence (Giubilato et al., §V): dark basalt, small volcanic
+# rocks, low relief. A clockwise loop, the middle traverse, a counter-clockwise loop, a detour
+# back, a same-direction revisit of the middle traverse (the sun has moved meanwhile), and a
+# final line crossing the counter-clockwise loop at right angles.
+name: etna
+seed: 42
+terrain: {preset: etna, size_m: 40, resolution_m: 0.02, rocks: {k: 0.08}}
+rig: {width: 688, height: 512, fx: 580, baseline_m: 0.09, mast_m: 1.0, tilt_deg: 20, rate_hz: 10}
+render: {brdf: hapke, spp: 1}
+imu: {rate_hz: 200}            # noise densities default to an ADIS16448-class unit
+path:
+  start: [0, -4]
+  start_heading_deg: 90        # north, tangent to the clockwise loop
+  speed_mps: 0.2
+  segments:
+    - stop: {duration_s: 3}                                  # 0: at rest (VIO initialisation)
+    - circle: {center: [4, -4], radius_m: 4, turn: cw}       # 1: clockwise loop
+    - line: {to: [0, 4]}                                     # 2: the middle traverse
+    - circle: {center: [-4, 4], radius_m: 4, turn: ccw}      # 3: counter-clockwise loop
+    - waypoints: [[0, 9], [10, 9], [10, -10], [0, -10]]      # 4: detour back, east of loop 1
+    - revisit: {segment: 2}                                  # 5: middle traverse, same direction
+    - waypoints: [[0, 6], [-12, 6]]                          # 6: crossing loop 3
+lighting:                      # the sun moves a little between the first visit and the revisit
+  - {from_s: 0,   sun_azimuth_deg: 135, sun_elevation_deg: 35}
+  - {from_s: 380, sun_azimuth_deg: 150, sun_elevation_deg: 32}
+slam: {submap: {max_path_m: 7}}
+expect: {both: {loop_precision: 1.0, loop_recall_min: 0.5}}
+quick:                         # CI form: small terrain and images, the same path shape scaled down
+  terrain: {size_m: 16, resolution_m: 0.04}
+  rig: {width: 344, height: 256, fx: 290, rate_hz: 5}
+  path:
+    start: [0, -1.5]
+    speed_mps: 0.4
+    segments:
+      - stop: {duration_s: 2}
+      - circle: {center: [1.5, -1.5], radius_m: 1.5, turn: cw}
+      - line: {to: [0, 1.5]}
+      - circle: {center: [-1.5, 1.5], radius_m: 1.5, turn: ccw}
+      - waypoints: [[0, 3.5], [3.5, 3.5], [3.5, -3.5], [0, -3.5]]
+      - revisit: {segment: 2}
+      - waypoints: [[0, 2.2], [-4, 2.2]]
+  lighting:
+    - {from_s: 0,  sun_azimuth_deg: 135, sun_elevation_deg: 35}
+    - {from_s: 70, sun_azimuth_deg: 150, sun_elevation_deg: 32}

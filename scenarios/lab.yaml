@@ -1,0 +1,28 @@
+# Mirrors the paper's lab sequence (DLR planetary exploration lab): flat floor, walls, large rock
+# replicas, a lamp as the sun. One loop around the lab and a second, slightly offset loop.
+name: lab
+seed: 7
+terrain: {preset: lab, size_m: 14, resolution_m: 0.02}
+rig: {rate_hz: 10}
+imu: {rate_hz: 200}
+path:
+  start: [-3, -3]
+  start_heading_deg: 0
+  speed_mps: 0.15
+  segments:
+    - stop: {duration_s: 3}                                   # 0: at rest (VIO initialisation)
+    - waypoints: [[3, -3], [3, 3], [-3, 3], [-3, -2.5]]       # 1: loop around the lab
+    - revisit: {segment: 1, lateral_offset_m: 0.3}            # 2: the same loop, 0.3 m to the left
+lighting: [{from_s: 0, sun_azimuth_deg: 120, sun_elevation_deg: 45}]
+slam: {submap: {max_path_m: 7}}
+expect: {both: {loop_precision: 1.0, loop_recall_min: 0.5}}
+quick:
+  terrain: {size_m: 8, resolution_m: 0.04}
+  rig: {width: 344, height: 256, fx: 290, rate_hz: 5}
+  path:
+    start: [-1.5, -1.5]
+    speed_mps: 0.3
+    segments:
+      - stop: {duration_s: 2}
+      - waypoints: [[1.5, -1.5], [1.5, 1.5], [-1.5, 1.5], [-1.5, -1.2]]
+      - revisit: {segment: 1, lateral_offset_m: 0.2}

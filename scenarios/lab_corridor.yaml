@@ -1,0 +1,34 @@
+# Mirrors the paper's lab-corridor sequence: a loop in the lab, out along a corridor, turn
+# around, back along it in the opposite direction (views reversed), and the lab loop again.
+name: lab_corridor
+seed: 13
+terrain: {preset: lab, size_m: 30, resolution_m: 0.02}
+rig: {rate_hz: 10}
+imu: {rate_hz: 200}
+path:
+  start: [-3, -3]
+  start_heading_deg: 0
+  speed_mps: 0.15
+  segments:
+    - stop: {duration_s: 3}                                   # 0: at rest
+    - waypoints: [[3, -3], [3, 3], [-3, 3], [-3, 0]]          # 1: loop in the lab
+    - line: {to: [12, 0]}                                     # 2: out along the corridor
+    - turn_in_place: {angle_deg: 180}                         # 3: turn around
+    - revisit: {segment: 2, reverse: true}                    # 4: back, opposite direction
+    - revisit: {segment: 1, lateral_offset_m: 0.3}            # 5: the lab loop again
+lighting: [{from_s: 0, sun_azimuth_deg: 120, sun_elevation_deg: 45}]
+slam: {submap: {max_path_m: 7}}
+expect: {both: {loop_precision: 1.0, loop_recall_min: 0.3}}
+quick:
+  terrain: {size_m: 14, resolution_m: 0.04}
+  rig: {width: 344, height: 256, fx: 290, rate_hz: 5}
+  path:
+    start: [-1.5, -1.5]
+    speed_mps: 0.3
+    segments:
+      - stop: {duration_s: 2}
+      - waypoints: [[1.5, -1.5], [1.5, 1.5], [-1.5, 1.5], [-1.5, 0]]
+      - line: {to: [5, 0]}
+      - turn_in_place: {angle_deg: 180}
+      - revisit: {segment: 2, reverse: true}
+      - revisit: {segment: 1, lateral_offset_m: 0.2}

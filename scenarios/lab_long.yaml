@@ -1,0 +1,32 @@
+# Mirrors the paper's long lab sequence: several loops and a figure-eight in the lab, so that
+# submaps are revisited many times from different directions.
+name: lab_long
+seed: 11
+terrain: {preset: lab, size_m: 16, resolution_m: 0.02}
+rig: {rate_hz: 10}
+imu: {rate_hz: 200}
+path:
+  start: [-4, -4]
+  start_heading_deg: 0
+  speed_mps: 0.15
+  segments:
+    - stop: {duration_s: 3}                                   # 0: at rest
+    - waypoints: [[4, -4], [4, 4], [-4, 4], [-4, -3.5]]       # 1: outer loop, counter-clockwise
+    - figure_eight: {center: [0, 0], radius_m: 2}             # 2: figure-eight in the middle
+    - revisit: {segment: 1, lateral_offset_m: -0.4}           # 3: outer loop again, offset right
+    - revisit: {segment: 1, reverse: true}                    # 4: outer loop, clockwise
+    - revisit: {segment: 2, lateral_offset_m: 0.2}            # 5: figure-eight again
+lighting: [{from_s: 0, sun_azimuth_deg: 120, sun_elevation_deg: 45}]
+slam: {submap: {max_path_m: 7}}
+expect: {both: {loop_precision: 1.0, loop_recall_min: 0.5}}
+quick:
+  terrain: {size_m: 9, resolution_m: 0.04}
+  rig: {width: 344, height: 256, fx: 290, rate_hz: 5}
+  path:
+    start: [-2, -2]
+    speed_mps: 0.3
+    segments:
+      - stop: {duration_s: 2}
+      - waypoints: [[2, -2], [2, 2], [-2, 2], [-2, -1.7]]
+      - figure_eight: {center: [0, 0], radius_m: 1}
+      - revisit: {segment: 1, lateral_offset_m: -0.2}

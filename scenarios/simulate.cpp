@@ -1,0 +1,131 @@
+#include "scenarios/simulate.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+
+#include "scenarios/scenario_yaml.h"
+#include "sim/export/depth_exr.h"
+#include "sim/export/euroc_writer.h"
+#include "sim/export/ground_truth.h"
+#include "sim/export/kitti_writer.h"
+#include "sim/motion/imu.h"
+#include "sim/motion/trajectory.h"
+#include "sim/render/renderer.h"
+#include "terrain/terrain.h"
+
+namespace regolith::scenarios {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// Ground truth at every IMU sample: the exact spline state and the simulated true biases.
+std::vector<sim::GroundTruthState> GroundTruthStates(const sim::Trajectory& trajectory,
+                                                     const std::vector<sim::ImuMeasurement>& imu) {
+  std::vector<sim::GroundTruthState> states;
+  states.reserve(imu.size());
+  for (const auto& m : imu) {
+    const sim::BodyState b = trajectory.At(m.t_ns);
+    states.push_back({m.t_ns, b.T_world_body, b.v_world, m.gyro_bias, m.accel_bias});
+  }
+  return states;
+}
+
+}  // namespace
+
+int FrameCount(const Scenario& s, double path_duration_s, int extra_max_frames) {
+  double duration = path_duration_s;
+  if (s.max_duration_s > 0.0) duration = std::min(duration, s.max_duration_s);
+  int frames = static_cast<int>(std::floor(duration * s.camera_rate_hz + 1e-9)) + 1;
+  if (s.max_frames > 0) frames = std::min(frames, s.max_frames);
+  if (extra_max_frames > 0) frames = std::min(frames, extra_max_frames);
+  return frames;
+}
+
+int64_t FrameTimeNs(const Scenario& s, int k) {
+  return static_cast<int64_t>(std::llround(k * 1e9 / s.camera_rate_hz));
+}
+
+SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
+                                 const SimulateOptions& options,
+                                 const std::function<void(int, int)>& progress) {
+  const auto t_start = Clock::now();
+  SimulateResult result;
+  SimulateTimings& time = result.timings;
+
+  auto t0 = Clock::now();
+  const terrain::Terrain terrain = terrain::Generate(s.terrain);
+  time.terrain_s = Since(t0);
+
+  t0 = Clock::now();
+  const sim::Trajectory trajectory(s.path, terrain.height);
+  const int frames = FrameCount(s, trajectory.duration_s(), options.max_frames);
+  const int64_t end_ns = FrameTimeNs(s, frames - 1);
+  std::vector<sim::ImuMeasurement> imu = sim::SimulateImu(trajectory, s.imu, s.seed);
+  while (!imu.empty() && imu.back().t_ns > end_ns) imu.pop_back();
+  const std::vector<sim::GroundTruthState> states = GroundTruthStates(trajectory, imu);
+  time.motion_s = Since(t0);
+
+  t0 = Clock::now();
+  const sim::StereoRenderer renderer(terrain, s.rig, s.render);
+  time.scene_s = Since(t0);
+
+  t0 = Clock::now();
+  sim::EurocWriter euroc(out_dir, s.rig, s.camera_rate_hz, s.imu);
+  std::unique_ptr<sim::KittiWriter> kitti;
+  if (options.write_kitti) kitti = std::make_unique<sim::KittiWriter>(out_dir + "/kitti", s.rig);
+  const std::string depth_dir = out_dir + "/depth";
+  if (options.write_depth) std::filesystem::create_directories(depth_dir);
+  WriteScenarioYaml(s, out_dir + "/scenario.yaml");
+  time.write_s += Since(t0);
+
+  sim::FrameOverlap overlap(s.rig.Camera(), options.overlap);
+  std::vector<int64_t> frame_t_ns;
+  std::vector<Eigen::Isometry3d> frame_T_world_body;
+  for (int k = 0; k < frames; ++k) {
+    const int64_t t_ns = FrameTimeNs(s, k);
+    const sim::BodyState body = trajectory.At(t_ns);
+    t0 = Clock::now();
+    const sim::StereoPair pair = renderer.Render(body.T_world_body, s.LightingAt(t_ns * 1e-9), k);
+    time.render_s += Since(t0);
+
+    t0 = Clock::now();
+    euroc.AddStereoFrame(t_ns, pair.left.image, pair.right.image);
+    if (kitti) kitti->AddStereoFrame(t_ns, pair.left.image, pair.right.image, pair.T_world_left);
+    if (options.write_depth) sim::WriteDepthExr(depth_dir + "/" + std::to_string(t_ns) + ".exr", pair.left.depth);
+    time.write_s += Since(t0);
+    if (options.compute_overlap) {
+      t0 = Clock::now();
+      overlap.AddFrame(t_ns, pair.T_world_left, pair.left.depth);
+      time.overlap_s += Since(t0);
+    }
+    frame_t_ns.push_back(t_ns);
+    frame_T_world_body.push_back(body.T_world_body);
+    if (progress) progress(k + 1, frames);
+  }
+
+  t0 = Clock::now();
+  euroc.WriteImu(imu);
+  euroc.WriteGroundTruth(states);
+  euroc.WriteTimestamps(out_dir + "/timestamps.txt");
+  sim::WriteTumTrajectory(out_dir + "/groundtruth.tum", frame_t_ns, frame_T_world_body);
+  time.write_s += Since(t0);
+
+  if (options.compute_overlap) {
+    t0 = Clock::now();
+    const std::vector<sim::FrameOverlapPair> pairs = overlap.ComputePairs();
+    sim::WriteFrameOverlapCsv(out_dir + "/frame_overlap.csv", pairs);
+    result.overlap_pairs = static_cast<int>(pairs.size());
+    time.overlap_s += Since(t0);
+  }
+  result.frames = frames;
+  result.imu_samples = static_cast<int>(imu.size());
+  result.sequence_duration_s = end_ns * 1e-9;
+  time.total_s = Since(t_start);
+  return result;
+}
+
+}  // namespace regolith::scenarios

@@ -1,0 +1,54 @@
+#pragma once
+// Scenario -> synthetic stereo-inertial dataset on disk (issue 3): terrain, trajectory, IMU,
+// rendering per camera frame with the lighting of the current pass, and every export layout
+// (EuRoC/ASL, KITTI, TUM, depth EXR, frame overlap, scenario.yaml with the values in effect).
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "scenarios/scenario.h"
+#include "sim/export/frame_overlap.h"
+
+namespace regolith::scenarios {
+
+struct SimulateOptions {
+  int max_frames = 0;              ///< extra cap on stereo frames (0 = the scenario's own limits) [-]
+  bool write_kitti = true;         ///< also write DIR/kitti/
+  bool write_depth = true;         ///< write DIR/depth/<t_ns>.exr
+  bool compute_overlap = true;     ///< write DIR/frame_overlap.csv
+  sim::FrameOverlapConfig overlap;
+};
+
+/// Wall-clock seconds per stage (measured, for reports; never asserted).
+struct SimulateTimings {
+  double terrain_s = 0.0;   ///< terrain::Generate
+  double scene_s = 0.0;     ///< renderer construction (Embree scene build)
+  double motion_s = 0.0;    ///< trajectory + IMU + ground truth states
+  double render_s = 0.0;    ///< StereoRenderer::Render over all frames
+  double write_s = 0.0;     ///< PNG/EXR/CSV/YAML writing
+  double overlap_s = 0.0;   ///< frame_overlap.csv computation
+  double total_s = 0.0;
+};
+
+struct SimulateResult {
+  int frames = 0;                  ///< stereo frames written
+  int imu_samples = 0;
+  double sequence_duration_s = 0.0;  ///< time of the last frame [s]
+  int overlap_pairs = 0;           ///< rows of frame_overlap.csv
+  SimulateTimings timings;
+  double RealTimeFactor() const { return timings.total_s > 0 ? sequence_duration_s / timings.total_s : 0.0; }
+};
+
+/// Frames a scenario yields: every 1/rate_hz over the path (or max_duration_s), capped by
+/// max_frames of the scenario and of `extra_max_frames` (0 = no cap).
+int FrameCount(const Scenario& scenario, double path_duration_s, int extra_max_frames);
+/// Timestamp of camera frame k [ns].
+int64_t FrameTimeNs(const Scenario& scenario, int k);
+
+/// Simulates `scenario` into `out_dir`; `progress(done, total)` is called after every frame.
+/// Throws std::exception with a one-line message on any failure.
+SimulateResult SimulateToDataset(const Scenario& scenario, const std::string& out_dir,
+                                 const SimulateOptions& options,
+                                 const std::function<void(int, int)>& progress = {});
+
+}  // namespace regolith::scenarios

@@ -1,0 +1,37 @@
+# Recall vs. sun change (paper's lighting experiment): a 10 m traverse, a detour back, and the
+# same traverse revisited in the same direction with the sun azimuth shifted by 0°…180°.
+# The sweep substitutes each value at `key` (here the second pass's absolute azimuth: the first
+# pass is at 135°, so the values are shifts of 0, 30, …, 180°).
+name: sun_sweep
+seed: 21
+terrain: {preset: etna, size_m: 30, resolution_m: 0.02}
+rig: {rate_hz: 10}
+imu: {rate_hz: 200}
+path:
+  start: [-5, 0]
+  start_heading_deg: 0
+  speed_mps: 0.2
+  segments:
+    - line: {to: [5, 0]}                                      # 0: the traverse
+    - waypoints: [[7, 0], [7, 4], [-7, 4], [-7, 0]]           # 1: detour back behind the start
+    - revisit: {segment: 0}                                   # 2: the traverse again, same direction
+lighting:
+  - {from_s: 0,   sun_azimuth_deg: 135, sun_elevation_deg: 35}
+  - {from_s: 100, sun_azimuth_deg: 135, sun_elevation_deg: 35}   # swept
+sweep: {key: lighting.1.sun_azimuth_deg, values: [135, 165, 195, 225, 255, 285, 315]}
+slam: {submap: {max_path_m: 7}}
+expect: {kf: {loop_recall_min_at_shift_0: 0.8}}
+quick:
+  terrain: {size_m: 14, resolution_m: 0.04}
+  rig: {width: 344, height: 256, fx: 290, rate_hz: 5}
+  path:
+    start: [-2, 0]
+    speed_mps: 0.4
+    segments:
+      - line: {to: [2, 0]}
+      - waypoints: [[3, 0], [3, 2], [-3, 2], [-3, 0]]
+      - revisit: {segment: 0}
+  lighting:
+    - {from_s: 0,  sun_azimuth_deg: 135, sun_elevation_deg: 35}
+    - {from_s: 20, sun_azimuth_deg: 135, sun_elevation_deg: 35}
+  sweep: {values: [135, 225, 315]}

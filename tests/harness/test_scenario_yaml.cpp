@@ -1,0 +1,179 @@
+// Scenario schema: every shipped file parses (full and quick form, every sweep variant), broken
+// files fail with one line naming file, key path and line, and the writer round-trips.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+#include "scenarios/scenario_yaml.h"
+#include "sim/motion/trajectory.h"
+
+namespace regolith::scenarios {
+namespace {
+
+const char* kValid = R"(name: t
+seed: 3
+terrain: {preset: etna, size_m: 10, resolution_m: 0.05}
+path:
+  speed_mps: 0.2
+  segments:
+    - line: {to: [2, 0]}
+    - revisit: {segment: 0, heading_offset_deg: 10}
+lighting:
+  - {from_s: 0, sun_azimuth_deg: 90, sun_elevation_deg: 30}
+  - {from_s: 20, sun_azimuth_deg: 180, sun_elevation_deg: 30}
+)";
+
+/// Parses `text` and returns the error message ("" if it parsed).
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseScenarioText(text, "broken.yaml");
+  } catch (const ScenarioError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST(ScenarioYaml, ValidTextParsesWithDefaultsAndUnits) {
+  const Scenario s = ParseScenarioText(kValid, "valid.yaml");
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.seed, 3u);
+  EXPECT_DOUBLE_EQ(s.terrain.size_m, 10.0);
+  EXPECT_EQ(s.terrain.seed, 3u) << "terrain seed defaults to the scenario seed";
+  EXPECT_DOUBLE_EQ(s.camera_rate_hz, 10.0);
+  ASSERT_EQ(s.path.segments.size(), 2u);
+  EXPECT_NEAR(s.path.segments[1].heading_offset_rad, 10.0 * M_PI / 180.0, 1e-15);
+  EXPECT_NEAR(s.LightingAt(5.0).sun_azimuth_rad, M_PI / 2, 1e-12) << "first pass";
+  EXPECT_NEAR(s.LightingAt(25.0).sun_azimuth_rad, M_PI, 1e-12) << "second pass";
+}
+
+TEST(ScenarioYaml, UnknownKeyNamesFileKeyAndLine) {
+  const std::string e = ErrorOf(Replace(kValid, "  speed_mps: 0.2\n", "  speed_mps: 0.2\n  sped_mps: 1\n"));
+  EXPECT_NE(e.find("broken.yaml:6: path.sped_mps: unknown key"), std::string::npos) << e;
+}
+
+TEST(ScenarioYaml, WrongTypeNamesFileKeyAndLine) {
+  const std::string e = ErrorOf(Replace(kValid, "speed_mps: 0.2", "speed_mps: fast"));
+  EXPECT_NE(e.find("broken.yaml:5: path.speed_mps: 'fast' is not a number"), std::string::npos) << e;
+  const std::string seq = ErrorOf(Replace(kValid, "to: [2, 0]", "to: 2"));
+  EXPECT_NE(seq.find("broken.yaml:7: path.segments[0].line.to:"), std::string::npos) << seq;
+}
+
+TEST(ScenarioYaml, NegativeSpeedNamesFileKeyLineAndBound) {
+  const std::string e = ErrorOf(Replace(kValid, "speed_mps: 0.2", "speed_mps: -0.2"));
+  EXPECT_EQ(e, "broken.yaml:5: path.speed_mps: -0.2 must be > 0");
+}
+
+TEST(ScenarioYaml, OtherOutOfRangeAndStructuralErrors) {
+  EXPECT_NE(ErrorOf(Replace(kValid, "sun_elevation_deg: 30}\n  - {from_s: 20", "sun_elevation_deg: 0}\n  - {from_s: 20"))
+                .find("broken.yaml:10: lighting[0].sun_elevation_deg: 0 must be in (0, 90]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kValid, "line: {to", "jump: {to")).find("broken.yaml:7: path.segments[0]: unknown segment type 'jump'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kValid, "segment: 0,", "segment: 1,")).find("path.segments[1].revisit.segment: 1 must be in [0, 0]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kValid, "preset: etna", "preset: venus")).find("broken.yaml:3: terrain.preset: 'venus'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kValid) + "slam: 3\n").find("broken.yaml:12: slam: '3' must be a map"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kValid) + "sweep: {key: path.nope.x, values: [1]}\n").find("sweep.key"), std::string::npos);
+  EXPECT_NE(ErrorOf("name: [unclosed\n").find("broken.yaml:"), std::string::npos);
+}
+
+TEST(ScenarioYaml, BrokenQuickFormFailsEvenWithoutQuick) {
+  const std::string e = ErrorOf(std::string(kValid) + "quick:\n  terrain: {size_m: -1}\n");
+  EXPECT_EQ(e, "broken.yaml:13: terrain.size_m: -1 must be > 0");
+}
+
+TEST(ScenarioYaml, MissingFileIsNamed) {
+  try {
+    LoadScenario("/nonexistent/dir/etna.yaml");
+    FAIL() << "expected an error";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/etna.yaml: cannot open scenario file"),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(ScenarioYaml, QuickOverridesMergeAndSweepsSubstitute) {
+  const std::string text = std::string(kValid) +
+      "sweep: {key: lighting.1.sun_azimuth_deg, values: [90, 270]}\n"
+      "quick: {max_frames: 7, terrain: {size_m: 6}, sweep: {values: [45]}}\n";
+  const Scenario full = ParseScenarioText(text, "t.yaml", {false, 1});
+  EXPECT_EQ(SweepVariantCount(full), 2);
+  EXPECT_NEAR(full.lighting[1].lighting.sun_azimuth_rad, 1.5 * M_PI, 1e-12);
+  EXPECT_DOUBLE_EQ(full.terrain.size_m, 10.0);
+  EXPECT_EQ(full.name, "t_sun_azimuth_deg_270");
+  const Scenario quick = ParseScenarioText(text, "t.yaml", {true, -1});
+  EXPECT_DOUBLE_EQ(quick.terrain.size_m, 6.0) << "quick override";
+  EXPECT_DOUBLE_EQ(quick.terrain.resolution_m, 0.05) << "kept from the base: maps merge";
+  EXPECT_EQ(quick.max_frames, 7);
+  EXPECT_EQ(SweepVariantCount(quick), 1);
+  EXPECT_NEAR(quick.lighting[1].lighting.sun_azimuth_rad, M_PI / 4, 1e-12);
+}
+
+TEST(ScenarioYaml, WriterRoundTripsEveryValue) {
+  const Scenario a = ParseScenarioText(std::string(kValid) + "slam: {submap: {max_path_m: 7}}\n", "valid.yaml");
+  const Scenario b = ParseScenarioText(ScenarioToYaml(a), "written.yaml");
+  EXPECT_EQ(b.name, a.name);
+  EXPECT_EQ(b.terrain.seed, a.terrain.seed);
+  EXPECT_EQ(b.terrain.preset, a.terrain.preset);
+  EXPECT_DOUBLE_EQ(b.terrain.relief_m, a.terrain.relief_m);
+  EXPECT_DOUBLE_EQ(b.terrain.rocks.k, a.terrain.rocks.k);
+  EXPECT_NEAR(b.rig.tilt_rad, a.rig.tilt_rad, 1e-15);
+  EXPECT_DOUBLE_EQ(b.imu.gyro_noise_density, a.imu.gyro_noise_density);
+  EXPECT_DOUBLE_EQ(b.path.speed_mps, a.path.speed_mps);
+  ASSERT_EQ(b.path.segments.size(), a.path.segments.size());
+  EXPECT_NEAR(b.path.segments[1].heading_offset_rad, a.path.segments[1].heading_offset_rad, 1e-15);
+  ASSERT_EQ(b.lighting.size(), 2u);
+  EXPECT_NEAR(b.lighting[1].lighting.sun_azimuth_rad, a.lighting[1].lighting.sun_azimuth_rad, 1e-15);
+  EXPECT_EQ(b.slam["submap"]["max_path_m"].as<double>(), 7.0);
+  auto body = [](const std::string& yaml) { return yaml.substr(yaml.find('\n')); };  // drop the source comment
+  EXPECT_EQ(body(ScenarioToYaml(b)), body(ScenarioToYaml(ParseScenarioText(ScenarioToYaml(b), "again.yaml"))))
+      << "the written form is a fixed point";
+}
+
+TEST(ShippedScenarios, EveryFileParsesInEveryForm) {
+  const std::filesystem::path dir = std::filesystem::path(REGOLITH_SOURCE_DIR) / "scenarios";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++files;
+    SCOPED_TRACE(entry.path().string());
+    for (bool quick : {false, true}) {
+      const Scenario s = LoadScenario(entry.path().string(), {quick, -1});
+      std::string why;
+      EXPECT_TRUE(s.IsValid(&why)) << why;
+      EXPECT_FALSE(s.path.segments.empty());
+      // The path must also be drivable: build it over a flat ground of the terrain's size.
+      terrain::Heightfield flat;
+      flat.resolution_m = 0.5;
+      flat.nx = flat.ny = static_cast<int>(s.terrain.size_m / flat.resolution_m) + 1;
+      flat.origin_x_m = flat.origin_y_m = -s.terrain.size_m / 2;
+      flat.z.assign(static_cast<size_t>(flat.nx) * flat.ny, 0.0f);
+      try {
+        const sim::Trajectory trajectory(s.path, flat);
+        EXPECT_GT(trajectory.duration_s(), 30.0) << "long enough for a revisit > 30 s apart";
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << (quick ? "quick: " : "") << e.what();
+      }
+      for (int i = 0; i < SweepVariantCount(s); ++i) LoadScenario(entry.path().string(), {quick, i});
+    }
+  }
+  EXPECT_GE(files, 6) << "lab, lab_long, lab_corridor, etna, sun_sweep, heading_sweep";
+  const Scenario sun = LoadScenario(dir.string() + "/sun_sweep.yaml", {false, 6});
+  EXPECT_EQ(SweepVariantCount(sun), 7);
+  EXPECT_NEAR(sun.lighting[1].lighting.sun_azimuth_rad - sun.lighting[0].lighting.sun_azimuth_rad, M_PI, 1e-12)
+      << "last variant: sun shifted by 180°";
+  const Scenario heading = LoadScenario(dir.string() + "/heading_sweep.yaml", {false, 3});
+  EXPECT_NEAR(heading.path.segments[2].heading_offset_rad, M_PI / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace regolith::scenarios

@@ -1,0 +1,85 @@
+// `regolith simulate SCENARIO.yaml --out DIR [--max-frames N] [--quick] [--sweep-index I]`:
+// a scenario file -> a synthetic stereo-inertial dataset (EuRoC/ASL, KITTI, TUM, depth, overlap).
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "scenarios/scenario_yaml.h"
+#include "scenarios/simulate.h"
+#include "tools/regolith/command.h"
+
+namespace regolith::tools {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario;
+  std::string out;
+  int max_frames = 0;
+  bool quick = false;
+  int sweep_index = -1;
+  bool no_kitti = false;
+  bool no_depth = false;
+  bool no_overlap = false;
+};
+
+void PrintSummary(const scenarios::Scenario& s, const std::string& out,
+                  const scenarios::SimulateResult& r) {
+  const auto& t = r.timings;
+  const double pct = t.total_s > 0 ? 100.0 / t.total_s : 0.0;
+  std::printf("simulated %s%s: %d stereo frames, %d IMU samples, %.1f s of sequence -> %s\n",
+              s.name.c_str(), s.quick ? " (quick)" : "", r.frames, r.imu_samples,
+              r.sequence_duration_s, out.c_str());
+  std::printf("  frame_overlap.csv: %d pairs above %.2f, more than %.0f s apart\n", r.overlap_pairs,
+              0.1, 30.0);
+  std::printf("  timings [s]: terrain %.2f (%.0f%%), scene %.2f (%.0f%%), motion %.2f (%.0f%%), "
+              "render %.2f (%.0f%%), write %.2f (%.0f%%), overlap %.2f (%.0f%%), total %.2f\n",
+              t.terrain_s, t.terrain_s * pct, t.scene_s, t.scene_s * pct, t.motion_s,
+              t.motion_s * pct, t.render_s, t.render_s * pct, t.write_s, t.write_s * pct,
+              t.overlap_s, t.overlap_s * pct, t.total_s);
+  std::printf("  render %.1f ms/stereo frame; real-time factor %.2f (sequence duration / wall time)\n",
+              r.frames > 0 ? 1000.0 * t.render_s / r.frames : 0.0, r.RealTimeFactor());
+}
+
+const CommandRegistrar kSimulate{
+    "simulate", "Simulate a scenario into a EuRoC/KITTI/TUM dataset with exact ground truth",
+    [](CLI::App& sub) -> RunFn {
+      auto args = std::make_shared<SimulateArgs>();
+      sub.add_option("scenario", args->scenario, "Scenario YAML file (e.g. scenarios/etna.yaml)")
+          ->required();
+      sub.add_option("--out", args->out, "Output dataset folder")->required();
+      sub.add_option("--max-frames", args->max_frames, "Stop after N stereo frames (0 = all)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_flag("--quick", args->quick, "Use the file's short quick: form (CI)");
+      sub.add_option("--sweep-index", args->sweep_index,
+                     "Which value of the file's sweep to simulate (default: the first)")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_flag("--no-kitti", args->no_kitti, "Skip the KITTI layout");
+      sub.add_flag("--no-depth", args->no_depth, "Skip the depth EXR files");
+      sub.add_flag("--no-overlap", args->no_overlap, "Skip frame_overlap.csv");
+      return [args] {
+        const scenarios::Scenario s =
+            scenarios::LoadScenario(args->scenario, {args->quick, args->sweep_index});
+        if (s.sweep_index >= 0) {
+          std::printf("sweep variant %d of %d: %s = %g\n", s.sweep_index,
+                      scenarios::SweepVariantCount(s), s.sweep.key.c_str(),
+                      s.sweep.values[s.sweep_index]);
+        }
+        scenarios::SimulateOptions options;
+        options.max_frames = args->max_frames;
+        options.write_kitti = !args->no_kitti;
+        options.write_depth = !args->no_depth;
+        options.compute_overlap = !args->no_overlap;
+        std::unique_ptr<Progress> progress;
+        const scenarios::SimulateResult result = scenarios::SimulateToDataset(
+            s, args->out, options, [&](int done, int total) {
+              if (!progress) progress = std::make_unique<Progress>("simulate " + s.name, total);
+              progress->Update(done);
+              if (done == total) progress->Finish();
+            });
+        PrintSummary(s, args->out, result);
+        return 0;
+      };
+    }};
+
+}  // namespace
+}  // namespace regolith::tools
