@@ -107,11 +107,11 @@ void BM_RelativeCovariancesTenNearby(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(f->graph->ComputeRelativeCovariances(n - 1, ids).ok);
 }
 
-BENCHMARK(BM_ResidualPass)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_UpdateAfterLoop)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FirstLoopClosure)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK(BM_RelativeCovariancesNewestToAll)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_RelativeCovariancesTenNearby)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ResidualPass)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_UpdateAfterLoop)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_FirstLoopClosure)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(5)->MeasureProcessCPUTime();
+BENCHMARK(BM_RelativeCovariancesNewestToAll)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_RelativeCovariancesTenNearby)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 
 // Collects real times so that ratios against the baseline can be printed after the table.
 class RatioReporter : public benchmark::ConsoleReporter {
