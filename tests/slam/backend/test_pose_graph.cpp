@@ -81,6 +81,30 @@ TEST_F(SquareLoop, OneCorrectLoopRemovesNinetyPercentOfEndError) {
   EXPECT_LT(rmse_after, 0.5 * rmse_before) << "RMSE " << rmse_before << " → " << rmse_after << " m";
 }
 
+TEST_F(SquareLoop, LoopBetweenKeyframesClosesTheSubmapLoop) {
+  // Matched keyframes become nodes tied to their submaps (keyframe-in-submap edges); the loop
+  // is between the keyframes, as MatchKF produces it.
+  const double end_before = PositionError(graph_, laps_, kLoopNode);
+  Eigen::Isometry3d T_s_k0 = Eigen::Isometry3d::Identity(), T_s_k1 = Eigen::Isometry3d::Identity();
+  T_s_k0.translation() = Eigen::Vector3d(0.8, 0.1, 1.0);
+  T_s_k1.translation() = Eigen::Vector3d(0.3, -0.2, 1.0);
+  T_s_k1.linear() = ExpSO3(Vector3d(0.0, 0.1, 0.4));
+  Matrix6d kf_cov = Matrix6d::Identity() * 1e-6;
+  graph_.AddNode(1000, NodeKind::kKeyframe, graph_.Pose(0) * T_s_k0);
+  graph_.AddNode(1040, NodeKind::kKeyframe, graph_.Pose(kLoopNode) * T_s_k1);
+  graph_.AddEdge(0, 1000, EdgeKind::kKeyframeInSubmap, T_s_k0, kf_cov);
+  graph_.AddEdge(kLoopNode, 1040, EdgeKind::kKeyframeInSubmap, T_s_k1, kf_cov);
+  const Eigen::Isometry3d T_k1_k0 =
+      (laps_.T_world_gt[kLoopNode] * T_s_k1).inverse() * (laps_.T_world_gt[0] * T_s_k0);
+  graph_.AddEdge(1040, 1000, EdgeKind::kLoopKeyframe, T_k1_k0, LoopCovariance());
+  ASSERT_TRUE(graph_.Optimize().converged);
+  EXPECT_EQ(graph_.Kind(1040), NodeKind::kKeyframe);
+  const double end_after = PositionError(graph_, laps_, kLoopNode);
+  EXPECT_LT(end_after, 0.1 * end_before) << "end error " << end_before << " → " << end_after << " m";
+  const Eigen::Isometry3d T_s_k1_est = graph_.Pose(kLoopNode).inverse() * graph_.Pose(1040);
+  EXPECT_LT(Ominus(T_s_k1_est, T_s_k1).norm(), 1e-2) << "keyframe stays in its submap";
+}
+
 TEST_F(SquareLoop, WarmStartFromTheOptimumStaysThere) {
   AddTrueLoop(kLoopNode, 0);
   graph_.Optimize();
