@@ -9,6 +9,11 @@
 // displacement of a cell at the older submap's radius R under a right perturbation [φ; ρ] of
 // T_new_old: σ² = λmax(Σ_ρρ) + λmax(Σ_φφ)·R². Pairs scoring above a threshold enter a priority
 // queue, best first. Inputs are plain Eigen types (no PCL), so any cloud type can feed it.
+//
+// Per finished submap s (covariances of T_s_i are what PoseGraph::ComputeRelativeCovariances
+// returns with ref = s):
+//   ids = queue.PossibleMatches(fp_s);  rel = graph.ComputeRelativeCovariances(s, ids);
+//   queue.AddSubmap(fp_s, {i → rel.T_ref_node[i].cov});  while (auto c = queue.Pop()) match(*c);
 #include "slam/common/se3.h"
 
 #include <cstdint>
