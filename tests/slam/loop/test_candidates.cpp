@@ -61,7 +61,9 @@ TEST(CandidateQueue, QueuesRevisitsBestFirstAndNeverDisjointOrAdjacentPairs) {
     const Candidate& c = popped[i];
     pairs.insert({c.query_id, c.match_id});
     EXPECT_GE(c.query_id - c.match_id, 2) << "neighbours in time are skipped";
-    if (i > 0) EXPECT_LE(c.score, popped[i - 1].score) << "best first";
+    if (i > 0) {
+      EXPECT_LE(c.score, popped[i - 1].score) << "best first";
+    }
     // Ground truth: the strips are 4 m wide and 1 m apart, so a revisit covers ≥ 3/4 of the
     // cells; anything queued must really share ground.
     const Eigen::Isometry3d T = TrueSubmapPose(c.query_id).inverse() * TrueSubmapPose(c.match_id);
