@@ -14,6 +14,12 @@ struct PinholeCamera {
   double cy = 255.5;     ///< [px]
   double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0;  ///< radial-tangential distortion [-]
   bool HasDistortion() const { return k1 != 0.0 || k2 != 0.0 || p1 != 0.0 || p2 != 0.0; }
+  /// Radial-tangential (Brown-Conrady, OpenCV order k1 k2 p1 p2) distortion of normalised coords.
+  Eigen::Vector2d Distort(const Eigen::Vector2d& xy_normalised) const;
+  /// Inverse of Distort by fixed-point iteration (converges for the mild lenses of stereo heads).
+  Eigen::Vector2d Undistort(const Eigen::Vector2d& xy_distorted) const;
+  /// Pixel (u, v) of a point in this camera's frame (z > 0), distortion applied.
+  Eigen::Vector2d Project(const Eigen::Vector3d& p_cam) const;
 };
 
 struct StereoRigConfig {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "sim/render/camera.h"
+#include "sim/render/shading.h"
 #include "terrain/terrain.h"
 
 namespace regolith::sim {
@@ -27,7 +28,7 @@ struct Lighting {
 
 struct SensorConfig {
   bool auto_exposure = true;      ///< scale so the 99th-percentile radiance maps to ~90 % full well
-  double exposure = 1.0;          ///< fixed exposure: radiance -> electrons scale, if !auto [-]
+  double exposure = 1.0;          ///< fixed: electrons = exposure · full_well · L/E_sun, if !auto [-]
   double full_well_e = 10000.0;   ///< electrons at saturation [e-]
   double read_noise_e = 12.0;     ///< read noise standard deviation [e-]
   double gamma = 1.0 / 2.2;       ///< output gamma [-]
@@ -35,9 +36,16 @@ struct SensorConfig {
   bool noise = true;              ///< shot + read + quantization noise on
 };
 
+/// How sun visibility is found: a per-sun-direction visibility map over the heightfield vertices
+/// (ground) + shadow rays (rocks, walls), or one shadow ray per sample everywhere (exact).
+enum class ShadowMode { kSunMap, kRays };
+
 struct RenderConfig {
   Brdf brdf = Brdf::kHapke;
+  BrdfParams brdf_params;
   int samples_per_pixel = 1;      ///< supersampling per axis squared: 1, 4, 9, ... [-]
+  ShadowMode shadows = ShadowMode::kSunMap;
+  int soft_shadow_samples = 8;    ///< sun-map rays per vertex when the sun has an angular radius [-]
   SensorConfig sensor;
   uint64_t seed = 42;             ///< noise seed; frame noise derives from (seed, frame, camera)
   bool IsValid(std::string* why) const;
@@ -57,6 +65,7 @@ struct StereoPair {
 };
 
 class RayScene;
+class SunVisibilityMap;
 
 class StereoRenderer {
  public:
@@ -71,7 +80,15 @@ class StereoRenderer {
   /// Renders one camera at an arbitrary pose (camera frame OpenCV convention).
   RenderedView RenderView(const Eigen::Isometry3d& T_world_cam, const Lighting& lighting,
                           uint64_t noise_stream) const;
+  /// One view before the sensor: `image` is CV_32FC1 radiance L/E_sun (radiometric ground truth);
+  /// depth and semantic as in RenderView. noise_stream only seeds the soft-shadow jitter.
+  RenderedView TraceRadiance(const Eigen::Isometry3d& T_world_cam, const Lighting& lighting,
+                             uint64_t noise_stream) const;
+  /// Builds (or reuses) the sun visibility map for this lighting; Render calls it itself, a
+  /// benchmark calls it first to time the per-pass cost separately. No-op for ShadowMode::kRays.
+  void PrepareLighting(const Lighting& lighting) const;
   const StereoRigConfig& rig() const { return rig_; }
+  const RenderConfig& config() const { return config_; }
   const RayScene& scene() const { return *scene_; }
 
  private:
@@ -79,6 +96,8 @@ class StereoRenderer {
   StereoRigConfig rig_;
   RenderConfig config_;
   std::unique_ptr<RayScene> scene_;
+  struct State;  // reflectance, sensor, ray tables, the sun-map cache (renderer.cpp)
+  std::unique_ptr<State> state_;
 };
 
 }  // namespace regolith::sim

@@ -1,0 +1,74 @@
+#pragma once
+// sim::RayScene: the ONLY owner of Embree (device, scenes, geometry) in regolith. DESIGN.md §4 sim/.
+// The heightfield is one Embree grid geometry, rock prototypes are scenes instanced directly under
+// the root (Debian's Embree supports one instance level), lab walls are a triangle mesh.
+// Rays go in and out as 16-wide SoA packets of plain floats so no Embree type leaks out.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+
+#include "sim/render/camera.h"
+#include "terrain/terrain.h"
+
+namespace regolith::sim {
+
+constexpr int kPacketSize = 16;
+
+/// 16 rays, structure of arrays; a lane takes part when valid[i] == -1 (Embree convention).
+struct alignas(64) RayPacket16 {
+  float ox[kPacketSize], oy[kPacketSize], oz[kPacketSize];  ///< origin, world [m]
+  float dx[kPacketSize], dy[kPacketSize], dz[kPacketSize];  ///< direction, any length
+  float tnear[kPacketSize], tfar[kPacketSize];              ///< interval in units of |d|
+  int32_t valid[kPacketSize];                                ///< -1 active, 0 inactive
+};
+
+/// Closest hits of a RayPacket16.
+struct alignas(64) HitPacket16 {
+  float t[kPacketSize];                                     ///< hit parameter; +inf = miss
+  float nx[kPacketSize], ny[kPacketSize], nz[kPacketSize];  ///< unit geometric normal, world
+  int32_t rock[kPacketSize];                                ///< index in Terrain::rocks, -1 = none
+  uint8_t semantic[kPacketSize];                            ///< terrain::SurfaceId, 0 = nothing
+};
+
+/// Sets flush-to-zero / denormals-are-zero for the scope (Embree's advice for render threads).
+class ScopedFlushDenormals {
+ public:
+  ScopedFlushDenormals();
+  ~ScopedFlushDenormals();
+  ScopedFlushDenormals(const ScopedFlushDenormals&) = delete;
+  ScopedFlushDenormals& operator=(const ScopedFlushDenormals&) = delete;
+
+ private:
+  unsigned int saved_ftz_, saved_daz_;
+};
+
+class RayScene {
+ public:
+  /// Builds the BVHs. The terrain must outlive the scene only during construction.
+  explicit RayScene(const terrain::Terrain& terrain);
+  ~RayScene();
+  RayScene(const RayScene&) = delete;
+  RayScene& operator=(const RayScene&) = delete;
+
+  /// Closest hit per active lane. coherent = rays from one camera (primary rays).
+  void Intersect16(const RayPacket16& rays, HitPacket16* hits, bool coherent) const;
+  /// occluded[i] = 1 when active lane i hits anything in (tnear, tfar); inactive lanes give 0.
+  /// `coherent` is accepted for symmetry but ignored (see the .cpp: Embree's coherent occlusion
+  /// path stalls on instanced scenes).
+  void Occluded16(const RayPacket16& rays, uint8_t occluded[kPacketSize], bool coherent) const;
+
+  /// Baseline for the benchmark: primary rays of a pinhole camera (distortion ignored) and one
+  /// shadow ray towards sun_dir per hit, in 8x8 tiles of 16-wide packets through bare
+  /// rtcIntersect16/rtcOccluded16, no shading. Returns the number of lit hits (a checksum).
+  int64_t CastBare(const Eigen::Isometry3d& T_world_cam, const PinholeCamera& camera,
+                   const Eigen::Vector3f& sun_dir) const;
+
+  int64_t ground_triangles() const;  ///< triangles of the heightfield
+  int64_t rock_instances() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace regolith::sim

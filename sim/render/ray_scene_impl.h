@@ -1,0 +1,50 @@
+#pragma once
+// Private to RayScene's .cpp files: the Embree handles behind RayScene. Never include elsewhere.
+#include <embree3/rtcore.h>
+
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/render/ray_scene.h"
+
+namespace regolith::sim {
+
+/// Embree reports errors through a callback; registered once per device in RayScene's constructor.
+struct RaySceneErrorSink {
+  std::mutex mutex;
+  std::string first;
+};
+
+struct RayScene::Impl {
+  RaySceneErrorSink errors;
+  RTCDevice device = nullptr;
+  RTCScene root = nullptr;
+  std::vector<RTCScene> prototypes;
+  std::vector<uint8_t> semantic_of_geom;  // root geomID -> terrain::SurfaceId
+  std::vector<int32_t> rock_of_geom;      // root geomID -> rock index or -1
+  std::vector<Eigen::Matrix3f> rock_normal_matrix;  // object -> world normals (inverse transpose)
+  int64_t ground_triangles = 0;
+
+  ~Impl() {
+    if (root) rtcReleaseScene(root);
+    for (RTCScene s : prototypes) rtcReleaseScene(s);
+    if (device) rtcReleaseDevice(device);
+  }
+  void SetGeom(unsigned id, terrain::SurfaceId semantic, int32_t rock) {
+    if (semantic_of_geom.size() <= id) {
+      semantic_of_geom.resize(id + 1, 0);
+      rock_of_geom.resize(id + 1, -1);
+    }
+    semantic_of_geom[id] = static_cast<uint8_t>(semantic);
+    rock_of_geom[id] = rock;
+  }
+  void ThrowOnError(const char* stage) {
+    std::lock_guard<std::mutex> lock(errors.mutex);
+    if (!errors.first.empty()) throw std::runtime_error(std::string("RayScene ") + stage + ": " + errors.first);
+  }
+  void AttachRocks(const terrain::Terrain& terrain);
+};
+
+}  // namespace regolith::sim

@@ -1,0 +1,53 @@
+#pragma once
+// The per-view kernel of StereoRenderer: 8x8 pixel tiles in TBB, each as 16-wide packets of
+// primary rays, shaded per hit (albedo field, BRDF, sun visibility, sky ambient) into a float
+// radiance image plus the ground truth (z-depth, semantic id). Internal to sim/render.
+#include <opencv2/core.hpp>
+#include <Eigen/Geometry>
+
+#include <cstdint>
+#include <vector>
+
+#include "sim/render/camera.h"
+#include "sim/render/ray_scene.h"
+#include "sim/render/shading.h"
+#include "sim/render/sun_map.h"
+#include "terrain/terrain.h"
+
+namespace regolith::sim {
+
+/// Normalised image coordinates (x/z, y/z) of every pixel for one sub-pixel offset, through the
+/// inverse distortion; only built for distorted cameras (pinhole rays are computed on the fly).
+struct DistortedRayTable {
+  std::vector<std::vector<Eigen::Vector2f>> xy_per_sample;  ///< [sample][v * width + u]
+};
+
+/// Sub-pixel offsets [px]: the n x n stratified shading samples (n = spp_side), the pixel centre
+/// first when n is odd; when n is even the centre is appended as a ground-truth-only sample.
+std::vector<Eigen::Vector2f> SubPixelOffsets(int spp_side);
+DistortedRayTable BuildDistortedRays(const PinholeCamera& camera, const std::vector<Eigen::Vector2f>& offsets);
+
+struct ViewShading {
+  const RayScene* scene = nullptr;
+  const terrain::Terrain* terrain = nullptr;
+  const Reflectance* reflectance = nullptr;
+  const SunVisibilityMap* sun_map = nullptr;  ///< nullptr = one shadow ray per sample everywhere
+  const DistortedRayTable* distorted = nullptr;  ///< nullptr = pinhole
+  std::vector<Eigen::Vector2f> offsets;       ///< SubPixelOffsets(spp_side) [px]
+  int shading_samples = 1;                    ///< the first shading_samples offsets are averaged
+  Eigen::Vector3f sun_dir = Eigen::Vector3f::UnitZ();  ///< unit, towards the sun
+  float sun_radius_rad = 0.0f;                ///< > 0: jittered shadow rays (soft shadows)
+  float sky_ambient = 0.0f;                   ///< sky irradiance / sun's [-]
+  uint64_t jitter_key = 0;                    ///< seeds the sun-disc jitter
+};
+
+struct RadianceView {
+  cv::Mat radiance;  ///< CV_32FC1, L / E_sun
+  cv::Mat depth;     ///< CV_32FC1 z-depth [m], 0 = nothing hit
+  cv::Mat semantic;  ///< CV_8UC1 terrain::SurfaceId, 0 = nothing
+};
+
+RadianceView TraceView(const ViewShading& shading, const PinholeCamera& camera,
+                       const Eigen::Isometry3d& T_world_cam);
+
+}  // namespace regolith::sim

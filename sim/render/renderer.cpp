@@ -1,0 +1,122 @@
+#include "sim/render/renderer.h"
+
+#include <cmath>
+#include <mutex>
+#include <stdexcept>
+
+#include "sim/render/hash_random.h"
+#include "sim/render/ray_scene.h"
+#include "sim/render/render_view.h"
+#include "sim/render/sensor.h"
+#include "sim/render/sun_map.h"
+
+namespace regolith::sim {
+
+struct StereoRenderer::State {
+  State(const RenderConfig& config, const PinholeCamera& camera)
+      : reflectance(config.brdf, config.brdf_params), sensor(config.sensor, camera) {}
+  PinholeCamera camera;
+  Reflectance reflectance;
+  SensorModel sensor;
+  std::vector<Eigen::Vector2f> offsets;
+  DistortedRayTable distorted;
+  mutable std::mutex sun_mutex;
+  mutable std::shared_ptr<const SunVisibilityMap> sun_map;  // for sun_key
+  mutable Eigen::Vector4d sun_key = Eigen::Vector4d::Zero();
+};
+
+StereoRenderer::StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config)
+    : terrain_(terrain), rig_(rig), config_(config) {
+  std::string why;
+  if (!rig_.IsValid(&why)) throw std::invalid_argument(why);
+  if (!config_.IsValid(&why)) throw std::invalid_argument(why);
+  scene_ = std::make_unique<RayScene>(terrain);
+  state_ = std::make_unique<State>(config_, rig_.Camera());
+  state_->camera = rig_.Camera();
+  const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(config_.samples_per_pixel))));
+  state_->offsets = SubPixelOffsets(side);
+  if (state_->camera.HasDistortion()) state_->distorted = BuildDistortedRays(state_->camera, state_->offsets);
+}
+
+StereoRenderer::~StereoRenderer() = default;
+
+void StereoRenderer::PrepareLighting(const Lighting& lighting) const {
+  std::string why;
+  if (!lighting.IsValid(&why)) throw std::invalid_argument(why);
+  if (config_.shadows != ShadowMode::kSunMap) return;
+  const Eigen::Vector4d wanted(lighting.sun_azimuth_rad, lighting.sun_elevation_rad,
+                               lighting.sun_angular_radius_rad, config_.soft_shadow_samples);
+  std::lock_guard<std::mutex> lock(state_->sun_mutex);
+  if (state_->sun_map && state_->sun_key == wanted) return;
+  state_->sun_map.reset();  // free the old map before building the new one
+  state_->sun_map = std::make_shared<SunVisibilityMap>(
+      *scene_, terrain_.height, lighting.SunDirectionWorld().cast<float>(),
+      static_cast<float>(lighting.sun_angular_radius_rad), config_.soft_shadow_samples);
+  state_->sun_key = wanted;
+}
+
+namespace {
+
+uint64_t SensorKey(uint64_t seed, uint64_t stream) { return HashCombine(HashCombine(seed, StreamId("sensor")), stream); }
+
+/// Everything TraceView needs for one view; holds the sun map alive while the view renders.
+struct ShadingHandle {
+  ViewShading shading;
+  std::shared_ptr<const SunVisibilityMap> sun_map;
+};
+
+}  // namespace
+
+RenderedView StereoRenderer::TraceRadiance(const Eigen::Isometry3d& T_world_cam, const Lighting& lighting,
+                                           uint64_t noise_stream) const {
+  PrepareLighting(lighting);
+  ShadingHandle h;
+  ViewShading& sh = h.shading;
+  sh.scene = scene_.get();
+  sh.terrain = &terrain_;
+  sh.reflectance = &state_->reflectance;
+  if (config_.shadows == ShadowMode::kSunMap) {
+    std::lock_guard<std::mutex> lock(state_->sun_mutex);
+    h.sun_map = state_->sun_map;
+  }
+  sh.sun_map = h.sun_map.get();
+  sh.distorted = state_->camera.HasDistortion() ? &state_->distorted : nullptr;
+  sh.offsets = state_->offsets;
+  sh.shading_samples = config_.samples_per_pixel;
+  sh.sun_dir = lighting.SunDirectionWorld().cast<float>();
+  sh.sun_radius_rad = static_cast<float>(lighting.sun_angular_radius_rad);
+  sh.sky_ambient = static_cast<float>(lighting.sky_ambient >= 0.0 ? lighting.sky_ambient : terrain_.config.sky_ambient);
+  sh.jitter_key = HashCombine(HashCombine(config_.seed, StreamId("sun_jitter")), noise_stream);
+  RadianceView traced = TraceView(sh, state_->camera, T_world_cam);
+  RenderedView view;
+  // The radiance rides in `image` as CV_32F until Expose() turns it into 8-bit counts.
+  view.image = traced.radiance;
+  view.depth = traced.depth;
+  view.semantic = traced.semantic;
+  return view;
+}
+
+StereoPair StereoRenderer::Render(const Eigen::Isometry3d& T_world_body, const Lighting& lighting,
+                                  int64_t frame_index) const {
+  StereoPair pair;
+  pair.T_world_left = T_world_body * rig_.T_body_left();
+  pair.T_world_right = pair.T_world_left * rig_.T_right_left().inverse();
+  const uint64_t stream = 2 * static_cast<uint64_t>(frame_index);
+  pair.left = TraceRadiance(pair.T_world_left, lighting, stream);
+  pair.right = TraceRadiance(pair.T_world_right, lighting, stream + 1);
+  // One exposure for both cameras (stereo heads share it), chosen on the left image.
+  const double gain = state_->sensor.ExposureFor(pair.left.image);
+  pair.left.image = state_->sensor.Expose(pair.left.image, gain, SensorKey(config_.seed, stream));
+  pair.right.image = state_->sensor.Expose(pair.right.image, gain, SensorKey(config_.seed, stream + 1));
+  return pair;
+}
+
+RenderedView StereoRenderer::RenderView(const Eigen::Isometry3d& T_world_cam, const Lighting& lighting,
+                                        uint64_t noise_stream) const {
+  RenderedView view = TraceRadiance(T_world_cam, lighting, noise_stream);
+  const double gain = state_->sensor.ExposureFor(view.image);
+  view.image = state_->sensor.Expose(view.image, gain, SensorKey(config_.seed, noise_stream));
+  return view;
+}
+
+}  // namespace regolith::sim
