@@ -85,19 +85,25 @@ void Pipeline::AddSubmapToGraph(const Submap& submap) {
   graph_.AddEdge(prev, submap.id, EdgeKind::kOdometry, submap.T_prev_this.T, cov);
 }
 
+// Covariances are asked only for the older submaps that could overlap at maximal inflation:
+// marginals over the whole graph would cost O(submaps) per closed submap.
 void Pipeline::QueueCandidates(const Submap& submap) {
-  std::vector<int64_t> older;
-  for (int id = 0; id + config_.candidates.min_separation <= submap.id; ++id) older.push_back(id);
+  const std::vector<Eigen::Vector3f> points =
+      submap.cloud ? CloudPoints(*submap.cloud) : std::vector<Eigen::Vector3f>{};
+  const SubmapFootprint footprint =
+      MakeFootprint(submap.id, SubmapPose(submap.id), points, config_.footprint_cell_m);
+  const std::vector<int64_t> nearby = candidate_queue_.PossibleMatches(footprint);
   std::map<int64_t, Matrix6d> cov_new_old;
-  if (!older.empty()) {
-    const RelativeCovariances rel = graph_.ComputeRelativeCovariances(submap.id, older);
+  if (!nearby.empty()) {
+    const RelativeCovariances rel = graph_.ComputeRelativeCovariances(submap.id, nearby);
     if (rel.ok) {
       for (const auto& [id, pose] : rel.T_ref_node) cov_new_old[id] = pose.cov;
+    } else {
+      warnings_.push_back("submap " + std::to_string(submap.id) +
+                          ": relative covariances failed, candidates scored without inflation: " + rel.reason);
     }
   }
-  const std::vector<Eigen::Vector3f> points = submap.cloud ? CloudPoints(*submap.cloud) : std::vector<Eigen::Vector3f>{};
-  candidate_queue_.AddSubmap(MakeFootprint(submap.id, SubmapPose(submap.id), points, config_.footprint_cell_m),
-                             cov_new_old);
+  candidate_queue_.AddSubmap(footprint, cov_new_old);
 }
 
 void Pipeline::ProcessCandidates() {

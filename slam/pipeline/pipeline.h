@@ -63,6 +63,8 @@ class Pipeline {
   const PoseGraph& graph() const { return graph_; }
   const PipelineConfig& config() const { return config_; }
   const Odometry& odometry() const { return *odometry_; }
+  /// Degradations that did not stop the run (e.g. a failed covariance computation).
+  const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   void CloseSubmap(const std::shared_ptr<Submap>& submap);
@@ -80,6 +82,7 @@ class Pipeline {
   PoseGraph graph_;
   std::vector<SubmapPtr> submaps_;
   std::vector<ConstraintRecord> constraints_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace regolith::slam

@@ -52,6 +52,7 @@ void PrintSummary(const scenarios::SlamRunResult& run, const std::string& out) {
               p.submaps().size(), p.constraints().size(), accepted, out.c_str());
   std::printf("  %.1f ms per frame (%.2f s total)\n", run.frames > 0 ? 1000.0 * run.wall_s / run.frames : 0.0,
               run.wall_s);
+  for (const auto& w : p.warnings()) std::fprintf(stderr, "regolith slam: warning: %s\n", w.c_str());
 }
 
 const CommandRegistrar kSlam{
