@@ -59,7 +59,7 @@ AlbedoField::AlbedoField(const AlbedoConfig& config, uint64_t seed) : config_(co
   inv_rock_ = static_cast<float>(1.0 / config.rock_scale_m);
   // Every octave is one SIMD lane: fBm octaves (gain 0.5, normalised to unit standard deviation:
   // variance (1 - 0.25^n) / 0.75 octaves) scaled by large_contrast, then two speckle octaves
-  // (weights 0.67, 0.33, normalised to unit deviation) scaled by speckle_contrast.
+  // (wavelengths s and 2s, weights 0.67, 0.33, unit deviation) scaled by speckle_contrast.
   const double sigma = noise::Gradient2StdDev();
   const double fbm_norm = 1.0 / (sigma * std::sqrt(std::max((1.0 - std::pow(0.25, config.octaves)) / 0.75, 1e-12)));
   const double speckle_norm = 1.0 / (sigma * std::sqrt(0.67 * 0.67 + 0.33 * 0.33));
@@ -67,7 +67,9 @@ AlbedoField::AlbedoField(const AlbedoConfig& config, uint64_t seed) : config_(co
   for (int i = 0; i < config.octaves; ++i)
     lanes.push_back({std::ldexp(1.0 / config.large_scale_m, i), config.large_contrast * fbm_norm * std::pow(0.5, i), 0.0});
   lanes.push_back({1.0 / config.speckle_scale_m, config.speckle_contrast * speckle_norm * 0.67, 0.0});
-  lanes.push_back({2.0 / config.speckle_scale_m, config.speckle_contrast * speckle_norm * 0.33, 0.0});
+  // The second speckle octave is twice as coarse, not finer: below a pixel (~5 mm at 3 m) noise only
+  // aliases, differently in the left and right image, which hurts stereo matching.
+  lanes.push_back({0.5 / config.speckle_scale_m, config.speckle_contrast * speckle_norm * 0.33, 0.0});
   lane_groups_ = static_cast<int>((lanes.size() + 3) / 4);
   for (size_t l = 0; l < lanes.size(); ++l) {
     noise::Lanes4& group = lanes_[l / 4];

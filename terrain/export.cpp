@@ -7,6 +7,7 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -52,12 +53,18 @@ void WritePly(const Mesh& mesh, const std::string& path) {
   // x86-64 is little endian: the in-memory floats and ints are the file's bytes.
   out.write(reinterpret_cast<const char*>(mesh.vertices.data()),
             static_cast<std::streamsize>(mesh.vertices.size() * sizeof(Eigen::Vector3f)));
-  std::vector<char> faces(mesh.triangles.size() * 13);
-  tbb::parallel_for(size_t{0}, mesh.triangles.size(), [&](size_t i) {
-    faces[i * 13] = 3;
-    std::memcpy(&faces[i * 13 + 1], mesh.triangles[i].data(), 12);
-  });
-  out.write(faces.data(), static_cast<std::streamsize>(faces.size()));
+  // Faces in chunks of 1M (13 MB), so a 17M-triangle mesh does not need another 220 MB buffer.
+  const size_t chunk = size_t{1} << 20;
+  std::vector<char> faces;
+  for (size_t first = 0; first < mesh.triangles.size(); first += chunk) {
+    const size_t count = std::min(chunk, mesh.triangles.size() - first);
+    faces.resize(count * 13);
+    tbb::parallel_for(size_t{0}, count, [&](size_t i) {
+      faces[i * 13] = 3;
+      std::memcpy(&faces[i * 13 + 1], mesh.triangles[first + i].data(), 12);
+    });
+    out.write(faces.data(), static_cast<std::streamsize>(faces.size()));
+  }
   if (!out) throw std::runtime_error("cannot write " + path + " (write failed)");
 }
 

@@ -59,6 +59,7 @@ void NormaliseToBase(Mesh* mesh, double height) {
 }  // namespace
 
 Mesh MakeRockPrototype(const RockConfig& config, uint64_t seed, int index) {
+  // The shape depends on (seed, index) only; the subdivision level just samples it more finely.
   Rng rng(seed, "rock.prototype", static_cast<uint64_t>(index));
   Mesh mesh = Icosahedron();
   for (int i = 0; i < config.subdivisions; ++i) mesh = Subdivide(mesh);
@@ -84,6 +85,15 @@ Mesh MakeRockPrototype(const RockConfig& config, uint64_t seed, int index) {
   }
   NormaliseToBase(&mesh, config.flattening * rng.Uniform(0.8, 1.2));
   return mesh;
+}
+
+std::vector<Mesh> MakeRockPrototypes(const RockConfig& config, uint64_t seed) {
+  std::vector<Mesh> prototypes;
+  RockConfig fine = config;
+  fine.subdivisions = config.subdivisions + 1;
+  for (int i = 0; i < config.prototypes; ++i) prototypes.push_back(MakeRockPrototype(config, seed, i));
+  for (int i = 0; i < config.prototypes; ++i) prototypes.push_back(MakeRockPrototype(fine, seed, i));
+  return prototypes;
 }
 
 }  // namespace regolith::terrain

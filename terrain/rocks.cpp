@@ -91,7 +91,10 @@ std::vector<RockInstance> PlaceRocks(const RockConfig& config, const Heightfield
     const double r = std::min(0.5 * rock.diameter_m, 0.25 * std::min(height.SizeX(), height.SizeY()));
     const double x = height.origin_x_m + rng.Uniform(r, height.SizeX() - r);
     const double y = height.origin_y_m + rng.Uniform(r, height.SizeY() - r);
-    rock.prototype = static_cast<int>(rng.Next() % prototypes.size());
+    const bool two_levels = prototypes.size() == 2 * static_cast<size_t>(config.prototypes);
+    const size_t shapes = two_levels ? config.prototypes : prototypes.size();
+    rock.prototype = static_cast<int>(rng.Next() % shapes);
+    if (two_levels && rock.diameter_m >= config.detailed_diameter_m) rock.prototype += config.prototypes;
     const double z_scale = std::exp(0.2 * rng.Normal());  // height variety between instances
     const double rock_height = PrototypeHeight(prototypes[rock.prototype]) * rock.diameter_m * z_scale;
     const double base = LowestGroundUnder(height, x, y, r) - config.burial * rock_height;

@@ -37,8 +37,13 @@ double ExpectedRockCount(const RockConfig& config, double area_m2, double d);
 /// flattened to height `flattening`, unit mean horizontal diameter, origin at the base centre.
 Mesh MakeRockPrototype(const RockConfig& config, uint64_t seed, int index);
 
+/// 2·prototypes meshes: shapes 0..P-1 at `subdivisions`, then the same shapes one level finer
+/// (P..2P-1) for rocks of at least detailed_diameter_m, which are few but seen up close.
+std::vector<Mesh> MakeRockPrototypes(const RockConfig& config, uint64_t seed);
+
 /// Poisson rock field over the heightfield (centres at least a radius inside the border),
 /// each partially buried: its lowest point `burial`·height below the lowest ground under it.
+/// With 2·config.prototypes meshes (MakeRockPrototypes), large rocks take the finer level.
 std::vector<RockInstance> PlaceRocks(const RockConfig& config, const Heightfield& height,
                                      const std::vector<Mesh>& prototypes, uint64_t seed);
 

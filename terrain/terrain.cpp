@@ -110,8 +110,8 @@ bool TerrainConfig::IsValid(std::string* why) const {
       .Require(rocks.albedo_mean > 0.0f && rocks.albedo_mean <= 1.0f, "terrain.rocks.albedo_mean",
                rocks.albedo_mean, "be in (0, 1]")
       .Require(rocks.albedo_spread >= 0.0f, "terrain.rocks.albedo_spread", rocks.albedo_spread, "be >= 0")
-      .Require(rocks.subdivisions >= 0 && rocks.subdivisions <= 5, "terrain.rocks.subdivisions",
-               rocks.subdivisions, "be in [0, 5]")
+      .Require(rocks.subdivisions >= 0 && rocks.subdivisions <= 4, "terrain.rocks.subdivisions",
+               rocks.subdivisions, "be in [0, 4]")
       .Require(rocks.max_tilt_rad >= 0.0, "terrain.rocks.max_tilt_rad", rocks.max_tilt_rad, "be >= 0");
   std::string albedo_why;
   if (c.message().empty() && !albedo.IsValid(&albedo_why)) {
@@ -137,8 +137,7 @@ Terrain Generate(const TerrainConfig& config) {
   t.craters = SampleCraters(config.craters, lo, lo, hi, hi, config.seed);
   ApplyCraters(t.craters, config.craters, &t.height);
   if (config.rocks.enabled) {
-    for (int i = 0; i < config.rocks.prototypes; ++i)
-      t.rock_prototypes.push_back(MakeRockPrototype(config.rocks, config.seed, i));
+    t.rock_prototypes = MakeRockPrototypes(config.rocks, config.seed);
     t.rocks = PlaceRocks(config.rocks, t.height, t.rock_prototypes, config.seed);
   }
   if (config.wall_height_m > 0.0) t.walls = MakeWalls(t.height, config.wall_height_m);

@@ -34,12 +34,13 @@ struct RockConfig {
   bool lunar_q = false;           ///< q = 0.5648 + 0.01285/k (Moon) instead of 1.79 + 0.152/k (Mars)
   double min_diameter_m = 0.05;   ///< smallest rock generated [m]
   double max_diameter_m = 1.5;    ///< largest rock generated [m]
-  int prototypes = 8;             ///< distinct rock meshes, instanced many times [-]
+  int prototypes = 8;             ///< distinct rock shapes, instanced many times (each in two detail levels) [-]
   double burial = 0.3;            ///< fraction of rock height below ground [-]
   double flattening = 0.6;        ///< height / diameter [-]
   float albedo_mean = 0.10;       ///< mean rock albedo [0..1]
   float albedo_spread = 0.03;     ///< per-rock albedo standard deviation [-]
   int subdivisions = 3;           ///< icosphere subdivision level of a prototype (3: 1280 triangles) [-]
+  double detailed_diameter_m = 0.3;  ///< rocks this large use the shape one subdivision finer [m]
   double max_tilt_rad = 0.3;      ///< largest random tilt of a placed rock [rad]
 };
 
@@ -82,7 +83,7 @@ struct Terrain {
   TerrainConfig config;
   Heightfield height;
   std::vector<Crater> craters;
-  std::vector<Mesh> rock_prototypes;  ///< unit-diameter meshes centred on their base
+  std::vector<Mesh> rock_prototypes;  ///< unit-diameter meshes centred on their base (see MakeRockPrototypes)
   std::vector<RockInstance> rocks;
   Mesh walls;                          ///< static extra geometry (lab walls), world frame; may be empty
   AlbedoField albedo;

@@ -124,5 +124,22 @@ TEST(Rocks, PartiallyBuriedAndOnTheGround) {
   }
 }
 
+TEST(Rocks, LargeRocksUseTheFinerPrototypeOfTheirShape) {
+  RockConfig config;
+  config.prototypes = 3;
+  const std::vector<Mesh> prototypes = MakeRockPrototypes(config, 4);
+  ASSERT_EQ(prototypes.size(), 6u);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(prototypes[i + 3].triangles.size(), 4 * prototypes[i].triangles.size()) << "shape " << i;
+  const auto rocks = PlaceRocks(config, FlatGround(20.0, 0.2), prototypes, 5);
+  int large = 0;
+  for (const auto& r : rocks) {
+    const bool detailed = r.diameter_m >= config.detailed_diameter_m;
+    large += detailed;
+    EXPECT_EQ(r.prototype >= 3, detailed) << "rock of " << r.diameter_m << " m uses prototype " << r.prototype;
+  }
+  EXPECT_GT(large, 0);
+}
+
 }  // namespace
 }  // namespace regolith::terrain
