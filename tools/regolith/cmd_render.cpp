@@ -1,0 +1,90 @@
+// `regolith render`: one stereo pair of a preset terrain seen from a pose standing on it.
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include "sim/render/renderer.h"
+#include "terrain/terrain.h"
+#include "tools/regolith/command.h"
+#include "tools/regolith/render_io.h"
+
+namespace {
+
+namespace sim = regolith::sim;
+namespace terrain = regolith::terrain;
+constexpr double kDeg = M_PI / 180.0;
+
+struct RenderArgs {
+  std::string preset = "etna";
+  uint64_t seed = 42;
+  double size_m = 40.0;
+  double x = 0.0, y = 0.0, yaw_deg = 0.0;
+  double sun_azimuth_deg = 135.0, sun_elevation_deg = 35.0, sun_radius_deg = 0.0;
+  std::string brdf = "hapke";
+  int spp = 1;
+  std::string shadows = "map";
+  std::string out;
+};
+
+int Run(const RenderArgs& a) {
+  sim::Lighting lighting;
+  lighting.sun_azimuth_rad = a.sun_azimuth_deg * kDeg;
+  lighting.sun_elevation_rad = a.sun_elevation_deg * kDeg;
+  lighting.sun_angular_radius_rad = a.sun_radius_deg * kDeg;
+  std::string why;
+  if (!lighting.IsValid(&why)) throw std::invalid_argument(why);
+  if (a.shadows != "map" && a.shadows != "rays")
+    throw std::invalid_argument("--shadows must be map or rays, got '" + a.shadows + "'");
+  sim::RenderConfig config;
+  config.brdf = sim::ParseBrdf(a.brdf);
+  config.samples_per_pixel = a.spp;
+  config.seed = a.seed;
+  config.shadows = a.shadows == "map" ? sim::ShadowMode::kSunMap : sim::ShadowMode::kRays;
+  if (!config.IsValid(&why)) throw std::invalid_argument(why);
+  terrain::TerrainConfig tc = terrain::MakePresetConfig(terrain::ParsePreset(a.preset), a.seed, a.size_m);
+  if (!tc.IsValid(&why)) throw std::invalid_argument(why);
+  if (std::abs(a.x) > 0.5 * a.size_m || std::abs(a.y) > 0.5 * a.size_m)
+    throw std::invalid_argument("--x/--y (" + std::to_string(a.x) + ", " + std::to_string(a.y) +
+                                ") lies outside the " + std::to_string(a.size_m) + " m terrain");
+  regolith::tools::PrepareWritableFolder(a.out);
+  const auto t0 = std::chrono::steady_clock::now();
+  const terrain::Terrain t = terrain::Generate(tc);
+  const sim::StereoRigConfig rig;
+  const sim::StereoRenderer renderer(t, rig, config);
+  const auto t1 = std::chrono::steady_clock::now();
+  const sim::StereoPair pair =
+      renderer.Render(regolith::tools::BodyOnGround(t, a.x, a.y, a.yaw_deg * kDeg), lighting, 0);
+  const auto t2 = std::chrono::steady_clock::now();
+  regolith::tools::WriteStereoPair(a.out, pair, rig);
+  const auto secs = [](auto d) { return std::chrono::duration<double>(d).count(); };
+  std::cout << "render " << a.preset << " seed " << a.seed << " at (" << a.x << ", " << a.y << ") yaw " << a.yaw_deg
+            << " deg, sun az " << a.sun_azimuth_deg << " el " << a.sun_elevation_deg << ", brdf " << a.brdf
+            << ", spp " << a.spp << ": terrain + BVH " << secs(t1 - t0) << " s, pair " << secs(t2 - t1) << " s\n"
+            << "wrote " << a.out << "/{left.png, right.png, depth.exr, semantic.png, camera.yaml}\n";
+  return 0;
+}
+
+const regolith::tools::CommandRegistrar kRender{
+    "render", "Render one stereo pair (+ depth, semantic, camera.yaml) of a preset terrain", [](CLI::App& sub) {
+      auto a = std::make_shared<RenderArgs>();
+      sub.add_option("--preset", a->preset, "lab | etna | lunar | mars")->capture_default_str();
+      sub.add_option("--seed", a->seed, "terrain and sensor-noise seed")->capture_default_str();
+      sub.add_option("--size", a->size_m, "terrain side [m]")->capture_default_str();
+      sub.add_option("--x", a->x, "body position east [m]")->capture_default_str();
+      sub.add_option("--y", a->y, "body position north [m]")->capture_default_str();
+      sub.add_option("--yaw", a->yaw_deg, "heading, counter-clockwise from east [deg]")->capture_default_str();
+      sub.add_option("--sun-azimuth", a->sun_azimuth_deg, "clockwise from north [deg]")->capture_default_str();
+      sub.add_option("--sun-elevation", a->sun_elevation_deg, "above the horizon, > 0 [deg]")->capture_default_str();
+      sub.add_option("--sun-radius", a->sun_radius_deg, "angular radius for soft shadows, 0 = hard [deg]")
+          ->capture_default_str();
+      sub.add_option("--brdf", a->brdf, "lambert | oren_nayar | lommel_seeliger | hapke")->capture_default_str();
+      sub.add_option("--spp", a->spp, "samples per pixel (1, 4, 9, ...)")->capture_default_str();
+      sub.add_option("--shadows", a->shadows, "map (sun-visibility map) | rays (a shadow ray per sample)")
+          ->capture_default_str();
+      sub.add_option("--out", a->out, "output folder")->required();
+      return [a] { return Run(*a); };
+    }};
+
+}  // namespace

@@ -1,0 +1,75 @@
+#include "tools/regolith/render_io.h"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <stdexcept>
+
+#include "sim/render/exr_io.h"
+
+namespace regolith::tools {
+
+Eigen::Isometry3d BodyOnGround(const terrain::Terrain& terrain, double x, double y, double yaw_rad) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, y, terrain.GroundHeight(x, y));
+  return T;
+}
+
+void PrepareWritableFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir))
+    throw std::runtime_error("cannot create output folder " + dir + (ec ? ": " + ec.message() : ""));
+  const std::filesystem::path probe = std::filesystem::path(dir) / ".regolith_write_test";
+  std::ofstream f(probe);
+  if (!f) throw std::runtime_error("output folder " + dir + " is not writable");
+  f.close();
+  std::filesystem::remove(probe, ec);
+}
+
+namespace {
+
+void WritePng(const std::filesystem::path& path, const cv::Mat& image) {
+  bool ok = false;
+  try {
+    ok = cv::imwrite(path.string(), image);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error("cannot write " + path.string() + ": " + e.what());
+  }
+  if (!ok) throw std::runtime_error("cannot write " + path.string());
+}
+
+void WriteMatrix(std::ostream& out, const char* name, const Eigen::Matrix4d& M) {
+  out << name << ":\n";
+  for (int r = 0; r < 4; ++r)
+    out << "  - [" << M(r, 0) << ", " << M(r, 1) << ", " << M(r, 2) << ", " << M(r, 3) << "]\n";
+}
+
+}  // namespace
+
+void WriteStereoPair(const std::string& dir, const sim::StereoPair& pair, const sim::StereoRigConfig& rig) {
+  const std::filesystem::path out(dir);
+  WritePng(out / "left.png", pair.left.image);
+  WritePng(out / "right.png", pair.right.image);
+  WritePng(out / "semantic.png", pair.left.semantic);  // raw ids: 0 sky, 1 ground, 2 rock, 3 wall
+  sim::WriteExrFloat((out / "depth.exr").string(), pair.left.depth, "Z");
+  const sim::PinholeCamera cam = rig.Camera();
+  const std::filesystem::path yaml = out / "camera.yaml";
+  std::ofstream f(yaml);
+  if (!f) throw std::runtime_error("cannot write " + yaml.string());
+  f << std::setprecision(12);
+  f << "# Rectified stereo pair; OpenCV camera frame (x right, y down, z forward); world x east, y north, z up.\n"
+    << "width: " << cam.width << "\nheight: " << cam.height << "\nfx: " << cam.fx << "\nfy: " << cam.fy
+    << "\ncx: " << cam.cx << "\ncy: " << cam.cy << "\nbaseline: " << rig.baseline_m
+    << "\ndistortion: [" << cam.k1 << ", " << cam.k2 << ", " << cam.p1 << ", " << cam.p2 << "]  # k1 k2 p1 p2\n"
+    << "depth: {file: depth.exr, channel: Z, kind: z-depth, unit: m, no_hit: 0}\n"
+    << "semantic: {file: semantic.png, ids: {0: sky, 1: ground, 2: rock, 3: wall}}\n";
+  WriteMatrix(f, "T_world_left", pair.T_world_left.matrix());
+  WriteMatrix(f, "T_world_right", pair.T_world_right.matrix());
+  if (!f) throw std::runtime_error("cannot write " + yaml.string());
+}
+
+}  // namespace regolith::tools
