@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "terrain/noise.h"
+#include "terrain/noise_simd.h"
 
 namespace regolith::terrain {
 

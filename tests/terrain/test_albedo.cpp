@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "terrain/albedo.h"
-#include "terrain/noise.h"
+#include "terrain/noise_simd.h"
 
 namespace regolith::terrain {
 namespace {
