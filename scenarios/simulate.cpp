@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@
 #include "sim/export/euroc_writer.h"
 #include "sim/export/ground_truth.h"
 #include "sim/export/kitti_writer.h"
+#include "sim/export/orbslam_settings.h"
 #include "sim/motion/imu.h"
 #include "sim/motion/trajectory.h"
 #include "sim/render/renderer.h"
@@ -32,6 +34,13 @@ std::vector<sim::GroundTruthState> GroundTruthStates(const sim::Trajectory& traj
     states.push_back({m.t_ns, b.T_world_body, b.v_world, m.gyro_bias, m.accel_bias});
   }
   return states;
+}
+
+void WriteTextFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
 }  // namespace
@@ -80,6 +89,8 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   const std::string depth_dir = out_dir + "/depth";
   if (options.write_depth) std::filesystem::create_directories(depth_dir);
   WriteScenarioYaml(s, out_dir + "/scenario.yaml");
+  WriteTextFile(out_dir + "/orbslam3_stereo_inertial.yaml",
+                sim::OrbSlam3SettingsText(s.rig, s.camera_rate_hz, s.imu));
   time.write_s += Since(t0);
 
   sim::FrameOverlap overlap(s.rig.Camera(), options.overlap);

@@ -30,7 +30,7 @@ std::string TbsBlock(const Eigen::Isometry3d& T_body_sensor) {
   const Eigen::Matrix4d M = T_body_sensor.matrix();
   for (int r = 0; r < 4; ++r) {
     for (int c = 0; c < 4; ++c) {
-      s << FormatExact(M(r, c)) << (r == 3 && c == 3 ? "]\n" : ", ");
+      s << FormatExact(M(r, c)) << (r == 3 && c == 3 ? "]\n" : c == 3 ? "," : ", ");
     }
     if (r < 3) s << "\n         ";
   }

@@ -22,6 +22,7 @@ void CloseOrThrow(std::ofstream& out, const std::string& path) {
 }  // namespace
 
 std::string FormatExact(double v) {
+  if (v == 0.0) v = 0.0;  // no "-0"
   char buf[40];
   for (int precision = 9; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof(buf), "%.*g", precision, v);

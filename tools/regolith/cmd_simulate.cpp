@@ -23,14 +23,14 @@ struct SimulateArgs {
 };
 
 void PrintSummary(const scenarios::Scenario& s, const std::string& out,
-                  const scenarios::SimulateResult& r) {
+                  const scenarios::SimulateOptions& options, const scenarios::SimulateResult& r) {
   const auto& t = r.timings;
   const double pct = t.total_s > 0 ? 100.0 / t.total_s : 0.0;
   std::printf("simulated %s%s: %d stereo frames, %d IMU samples, %.1f s of sequence -> %s\n",
               s.name.c_str(), s.quick ? " (quick)" : "", r.frames, r.imu_samples,
               r.sequence_duration_s, out.c_str());
   std::printf("  frame_overlap.csv: %d pairs above %.2f, more than %.0f s apart\n", r.overlap_pairs,
-              0.1, 30.0);
+              options.overlap.min_overlap, options.overlap.min_separation_s);
   std::printf("  timings [s]: terrain %.2f (%.0f%%), scene %.2f (%.0f%%), motion %.2f (%.0f%%), "
               "render %.2f (%.0f%%), write %.2f (%.0f%%), overlap %.2f (%.0f%%), total %.2f\n",
               t.terrain_s, t.terrain_s * pct, t.scene_s, t.scene_s * pct, t.motion_s,
@@ -76,7 +76,7 @@ const CommandRegistrar kSimulate{
               progress->Update(done);
               if (done == total) progress->Finish();
             });
-        PrintSummary(s, args->out, result);
+        PrintSummary(s, args->out, options, result);
         return 0;
       };
     }};

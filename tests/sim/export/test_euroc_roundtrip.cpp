@@ -10,6 +10,7 @@
 
 #include "sim/export/depth_exr.h"
 #include "sim/export/euroc_writer.h"
+#include "sim/export/orbslam_settings.h"
 #include "slam/io/euroc_reader.h"
 
 namespace regolith::sim {
@@ -140,6 +141,24 @@ TEST(EurocRoundTrip, SensorYamlHasEveryEurocFieldForOpenCvReaders) {
                           "accelerometer_noise_density", "accelerometer_random_walk", "rate_hz"}) {
     EXPECT_GT(static_cast<double>(imu[key]), 0.0) << key;
   }
+}
+
+TEST(OrbSlam3Settings, OpenCvReadsTheRigAndImu) {
+  const StereoRigConfig rig = SmallRig();
+  const ImuConfig imu;
+  cv::FileStorage fs(OrbSlam3SettingsText(rig, 10.0, imu), cv::FileStorage::READ | cv::FileStorage::MEMORY);
+  ASSERT_TRUE(fs.isOpened());
+  EXPECT_EQ(static_cast<std::string>(fs["Camera.type"]), "PinHole");
+  EXPECT_DOUBLE_EQ(static_cast<double>(fs["Camera1.fx"]), rig.fx);
+  EXPECT_EQ(static_cast<int>(fs["Camera.width"]), rig.width);
+  cv::Mat T_c1_c2, T_b_c1;
+  fs["Stereo.T_c1_c2"] >> T_c1_c2;
+  fs["IMU.T_b_c1"] >> T_b_c1;
+  ASSERT_EQ(T_c1_c2.rows, 4);
+  EXPECT_NEAR(T_c1_c2.at<float>(0, 3), rig.baseline_m, 1e-7) << "right camera at +x of the left";
+  EXPECT_NEAR(T_b_c1.at<float>(2, 3), rig.T_body_left().translation().z(), 1e-6);
+  EXPECT_DOUBLE_EQ(static_cast<double>(fs["IMU.NoiseGyro"]), imu.gyro_noise_density);
+  EXPECT_DOUBLE_EQ(static_cast<double>(fs["IMU.Frequency"]), imu.rate_hz);
 }
 
 TEST(DepthExr, RoundTripIsExact) {
