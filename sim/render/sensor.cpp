@@ -12,10 +12,37 @@ namespace regolith::sim {
 
 namespace {
 constexpr int kLutSize = 65536;
+constexpr int kNormalTableSize = 65536;
+
+/// Inverse standard-normal CDF, Acklam's rational approximation (relative error < 1.2e-9).
+double InverseNormalCdf(double p) {
+  static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                             1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+  static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                             6.680131188771972e+01, -1.328068155288572e+01};
+  static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                             -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+  static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                             3.754408661907416e+00};
+  const double p_low = 0.02425;
+  auto tail = [&](double q) {
+    return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+           ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1.0);
+  };
+  if (p < p_low) return tail(std::sqrt(-2.0 * std::log(p)));
+  if (p > 1.0 - p_low) return -tail(std::sqrt(-2.0 * std::log(1.0 - p)));
+  const double q = p - 0.5, r = q * q;
+  return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+         (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1.0);
 }
+}  // namespace
 
 SensorModel::SensorModel(const SensorConfig& config, const PinholeCamera& camera)
-    : config_(config), camera_(camera), gamma_lut_(kLutSize) {
+    : config_(config), camera_(camera), gamma_lut_(kLutSize), normal_table_(kNormalTableSize) {
+  // Normal deviates by table lookup on 16 hash bits (quantiles at (i + 0.5)/65536): two per
+  // 64-bit hash, far cheaper than Box–Muller, tails truncated at 4.3 sigma.
+  for (int i = 0; i < kNormalTableSize; ++i)
+    normal_table_[i] = static_cast<float>(InverseNormalCdf((i + 0.5) / kNormalTableSize));
   for (int i = 0; i < kLutSize; ++i) {
     const double v = std::pow(static_cast<double>(i) / (kLutSize - 1), config.gamma);
     gamma_lut_[i] = static_cast<uint8_t>(std::lround(255.0 * v));  // quantisation: round to DN
@@ -59,8 +86,8 @@ cv::Mat SensorModel::Expose(const cv::Mat& radiance, double electrons_per_radian
           e *= (1.0f - vignetting) + vignetting * c2 * c2;
         }
         if (config_.noise) {
-          float n_shot, n_read;
-          TwoNormals(HashCombine(noise_key, static_cast<uint64_t>(v) * radiance.cols + u), &n_shot, &n_read);
+          const uint64_t h = HashCombine(noise_key, static_cast<uint64_t>(v) * radiance.cols + u);
+          const float n_shot = normal_table_[h & 0xFFFFu], n_read = normal_table_[(h >> 16) & 0xFFFFu];
           e += std::sqrt(std::max(e, 0.0f)) * n_shot + read_sigma * n_read;
         }
         const int idx = static_cast<int>(std::clamp(e, 0.0f, full_well) * to_lut + 0.5f);

@@ -24,6 +24,7 @@ class SensorModel {
   SensorConfig config_;
   PinholeCamera camera_;
   std::vector<uint8_t> gamma_lut_;  // normalised signal (65536 steps) -> 8-bit value
+  std::vector<float> normal_table_;  // standard-normal quantiles, indexed by 16 random bits
 };
 
 }  // namespace regolith::sim

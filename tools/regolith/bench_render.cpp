@@ -40,34 +40,60 @@ std::vector<Eigen::Isometry3d> Drive(const terrain::Terrain& t, int frames) {
   return poses;
 }
 
-/// Seconds per stereo pair of the renderer with the given shadow mode (sun map built beforehand).
-double TimeRenderer(const terrain::Terrain& t, const BenchArgs& a, sim::ShadowMode mode, const sim::Lighting& sun,
-                    const std::vector<Eigen::Isometry3d>& poses, double* map_seconds) {
+sim::RenderConfig Config(const BenchArgs& a, sim::ShadowMode mode) {
   sim::RenderConfig config;
   config.samples_per_pixel = a.spp;
   config.shadows = mode;
-  const sim::StereoRenderer renderer(t, sim::StereoRigConfig{}, config);
-  const auto m0 = Clock::now();
-  renderer.PrepareLighting(sun);
-  if (map_seconds) *map_seconds = Seconds(m0, Clock::now());
-  renderer.Render(poses[0], sun, 0);  // warm-up
-  const auto t0 = Clock::now();
-  for (size_t i = 0; i < poses.size(); ++i) renderer.Render(poses[i], sun, static_cast<int64_t>(i));
-  return Seconds(t0, Clock::now()) / poses.size();
+  config.seed = a.seed;
+  return config;
 }
 
-double TimeBare(const sim::RayScene& scene, const sim::StereoRigConfig& rig, const sim::Lighting& sun,
-                const std::vector<Eigen::Isometry3d>& poses, int64_t* lit) {
-  const sim::PinholeCamera cam = rig.Camera();
+/// Bare Embree for one stereo pair: the same primary rays and one shadow ray per hit.
+int64_t CastBarePair(const sim::RayScene& scene, const sim::StereoRigConfig& rig, const Eigen::Vector3f& l,
+                     const Eigen::Isometry3d& T_world_body) {
+  const Eigen::Isometry3d T_world_left = T_world_body * rig.T_body_left();
+  return scene.CastBare(T_world_left, rig.Camera(), l) +
+         scene.CastBare(T_world_left * rig.T_right_left().inverse(), rig.Camera(), l);
+}
+
+struct Timing {
+  double bare_s = 0.0, map_s = 0.0, rays_s = 0.0;  // summed wall time over the frames
+};
+
+/// Frames interleave the three variants, so load from other processes hits all of them alike.
+Timing TimeInterleaved(const sim::RayScene& scene, const sim::StereoRenderer& map_renderer,
+                       const sim::StereoRenderer& ray_renderer, const sim::Lighting& sun,
+                       const std::vector<Eigen::Isometry3d>& poses, int64_t* lit) {
+  const sim::StereoRigConfig& rig = map_renderer.rig();
   const Eigen::Vector3f l = sun.SunDirectionWorld().cast<float>();
-  const Eigen::Isometry3d T_body_left = rig.T_body_left(), T_left_right = rig.T_right_left().inverse();
-  scene.CastBare(poses[0] * T_body_left, cam, l);  // warm-up
-  const auto t0 = Clock::now();
-  for (const Eigen::Isometry3d& T_world_body : poses) {
-    const Eigen::Isometry3d T_world_left = T_world_body * T_body_left;
-    *lit += scene.CastBare(T_world_left, cam, l) + scene.CastBare(T_world_left * T_left_right, cam, l);
+  CastBarePair(scene, rig, l, poses[0]);  // warm-up of every path
+  map_renderer.Render(poses[0], sun, 0);
+  ray_renderer.Render(poses[0], sun, 0);
+  Timing t;
+  for (size_t i = 0; i < poses.size(); ++i) {
+    const auto t0 = Clock::now();
+    *lit += CastBarePair(scene, rig, l, poses[i]);
+    const auto t1 = Clock::now();
+    map_renderer.Render(poses[i], sun, static_cast<int64_t>(i));
+    const auto t2 = Clock::now();
+    ray_renderer.Render(poses[i], sun, static_cast<int64_t>(i));
+    const auto t3 = Clock::now();
+    t.bare_s += Seconds(t0, t1);
+    t.map_s += Seconds(t1, t2);
+    t.rays_s += Seconds(t2, t3);
   }
-  return Seconds(t0, Clock::now()) / poses.size();
+  return t;
+}
+
+/// Single-thread cost of one albedo evaluation, the main per-hit shading cost outside Embree.
+double AlbedoNsPerCall(const terrain::Terrain& t) {
+  constexpr int kCalls = 1 << 20;
+  float sink = 0.0f;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < kCalls; ++i)
+    sink += t.albedo.At(Eigen::Vector3f(0.00137f * (i & 4095), 0.0021f * (i >> 12), 0.0f));
+  const double ns = Seconds(t0, Clock::now()) * 1e9 / kCalls;
+  return sink > -1.0f ? ns : -ns;  // keep the loop alive
 }
 
 int Run(const BenchArgs& a) {
@@ -75,30 +101,32 @@ int Run(const BenchArgs& a) {
   const auto g0 = Clock::now();
   const terrain::Terrain t = terrain::Generate(terrain::MakePresetConfig(terrain::ParsePreset(a.preset), a.seed, a.size_m));
   const auto g1 = Clock::now();
-  sim::Lighting sun;  // defaults: azimuth 135°, elevation 35°
+  const sim::Lighting sun;  // defaults: azimuth 135°, elevation 35°
   const std::vector<Eigen::Isometry3d> poses = Drive(t, a.frames);
   const sim::StereoRigConfig rig;
   const auto b0 = Clock::now();
   const sim::RayScene scene(t);
   const double bvh_s = Seconds(b0, Clock::now());
+  const sim::StereoRenderer map_renderer(t, rig, Config(a, sim::ShadowMode::kSunMap));
+  const sim::StereoRenderer ray_renderer(t, rig, Config(a, sim::ShadowMode::kRays));
+  const auto m0 = Clock::now();
+  map_renderer.PrepareLighting(sun);
+  const double sun_map_s = Seconds(m0, Clock::now());
   int64_t lit = 0;
-  const double bare_s = TimeBare(scene, rig, sun, poses, &lit);
-  double map_s = 0.0;
-  const double map_mode_s = TimeRenderer(t, a, sim::ShadowMode::kSunMap, sun, poses, &map_s);
-  const double ray_mode_s = TimeRenderer(t, a, sim::ShadowMode::kRays, sun, poses, nullptr);
-  const double rays_per_pair = 2.0 * rig.width * rig.height * 2.0;  // primary + shadow, both cameras (bound)
+  const Timing tm = TimeInterleaved(scene, map_renderer, ray_renderer, sun, poses, &lit);
+  const double n = a.frames, pixels = 2.0 * rig.width * rig.height * n;
   std::cout << "preset: " << a.preset << "\nframes: " << a.frames << "\nimage: " << rig.width << "x" << rig.height
             << "\nspp: " << a.spp << "\nground_triangles: " << scene.ground_triangles()
             << "\nrock_instances: " << scene.rock_instances() << "\nterrain_generate_s: " << Seconds(g0, g1)
-            << "\nbvh_build_s: " << bvh_s << "\nsun_map_build_s: " << map_s
-            << "\nbare_embree_pairs_per_s: " << 1.0 / bare_s
-            << "\nbare_embree_mrays_per_s: " << rays_per_pair / bare_s * 1e-6 * (lit > 0 ? 1.0 : 1.0)
-            << "\nstereo_pairs_per_s: " << 1.0 / map_mode_s
-            << "\nratio_vs_bare_embree: " << bare_s / map_mode_s
-            << "\nstereo_pairs_per_s_incl_sun_map_once: " << a.frames / (map_mode_s * a.frames + map_s)
-            << "\nexact_shadow_rays_pairs_per_s: " << 1.0 / ray_mode_s
-            << "\nexact_shadow_rays_ratio_vs_bare_embree: " << bare_s / ray_mode_s
-            << "\nlit_fraction_bare: " << lit / (2.0 * a.frames * rig.width * rig.height) << "\n";
+            << "\nbvh_build_s: " << bvh_s << "\nsun_map_build_s: " << sun_map_s
+            << "\nbare_embree_pairs_per_s: " << n / tm.bare_s
+            << "\nbare_embree_mrays_per_s: " << (pixels + lit) / tm.bare_s * 1e-6
+            << "\nstereo_pairs_per_s: " << n / tm.map_s
+            << "\nratio_vs_bare_embree: " << tm.bare_s / tm.map_s
+            << "\nstereo_pairs_per_s_incl_one_sun_map: " << n / (tm.map_s + sun_map_s)
+            << "\nexact_shadow_rays_pairs_per_s: " << n / tm.rays_s
+            << "\nexact_shadow_rays_ratio_vs_bare_embree: " << tm.bare_s / tm.rays_s
+            << "\nlit_fraction: " << lit / pixels << "\nalbedo_ns_per_call_1_thread: " << AlbedoNsPerCall(t) << "\n";
   return 0;
 }
 
