@@ -34,8 +34,10 @@ endfunction()
 
 # One GoogleTest executable per test folder, every test_*.cpp in it, discovered by CTest with a label.
 # Usage: regolith_test(test_terrain LABEL unit DEPS regolith_terrain)
+# WHOLE: one CTest test for the whole executable (scenario suites that share one simulated run
+# per process), instead of one per GoogleTest case.
 function(regolith_test name)
-  cmake_parse_arguments(ARG "" "LABEL" "DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "WHOLE" "LABEL" "DEPS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   if(NOT sources)
     return()
@@ -44,5 +46,10 @@ function(regolith_test name)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main GTest::gmock)
   regolith_target_defaults(${name})
   target_compile_definitions(${name} PRIVATE REGOLITH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  if(ARG_WHOLE)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS ${ARG_LABEL})
+  else()
+    gtest_discover_tests(${name} PROPERTIES LABELS ${ARG_LABEL} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()

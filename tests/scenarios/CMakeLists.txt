@@ -1,1 +1,1 @@
-regolith_test(test_scenarios LABEL scenario DEPS regolith_scenarios)
+regolith_test(test_scenarios WHOLE LABEL scenario DEPS regolith_scenarios)

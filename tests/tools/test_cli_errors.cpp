@@ -1,0 +1,72 @@
+// Bad input at the CLI: one clear error line naming the file/field/value, a non-zero exit,
+// never a crash or a hang.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+namespace {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string stderr_text;
+};
+
+CliResult RunCli(const std::string& args) {
+  const std::string command = std::string("timeout 120 ") + REGOLITH_CLI + " " + args + " 2>&1 >/dev/null";
+  CliResult result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe)) result.stderr_text += buffer.data();
+  const int status = pclose(pipe);
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+int CountLines(const std::string& text) {
+  int lines = 0;
+  for (char c : text) lines += c == '\n' ? 1 : 0;
+  return lines;
+}
+
+void ExpectOneLineError(const std::string& args, const std::string& must_mention) {
+  const CliResult r = RunCli(args);
+  EXPECT_NE(r.exit_code, 0) << args;
+  EXPECT_NE(r.exit_code, 124) << args << ": timed out";
+  EXPECT_EQ(CountLines(r.stderr_text), 1) << args << " printed:\n" << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find(must_mention), std::string::npos)
+      << args << ": the error must mention '" << must_mention << "', got: " << r.stderr_text;
+}
+
+TEST(CliErrors, UnknownPreset) { ExpectOneLineError("terrain --preset moon --seed 1 --out /tmp/regolith_cli_t", "moon"); }
+
+TEST(CliErrors, NegativeSize) {
+  ExpectOneLineError("terrain --preset etna --seed 1 --size -3 --out /tmp/regolith_cli_t", "size");
+}
+
+TEST(CliErrors, UnwritableOutputFolder) {
+  ExpectOneLineError("terrain --preset etna --seed 1 --size 4 --resolution 0.1 --out /proc/regolith", "/proc/regolith");
+}
+
+TEST(CliErrors, SunBelowTheHorizon) {
+  ExpectOneLineError("render --preset etna --seed 1 --size 4 --x 0 --y 0 --yaw 0 --sun-azimuth 90 "
+                     "--sun-elevation -5 --out /tmp/regolith_cli_r",
+                     "horizon");
+}
+
+TEST(CliErrors, MissingScenarioFile) {
+  ExpectOneLineError("simulate /nonexistent/etna.yaml --out /tmp/regolith_cli_s", "/nonexistent/etna.yaml");
+}
+
+TEST(CliErrors, MissingDataset) {
+  ExpectOneLineError("slam /nonexistent/dataset --out /tmp/regolith_cli_slam", "/nonexistent/dataset");
+}
+
+TEST(CliErrors, UnknownMatchingStrategy) {
+  ExpectOneLineError("slam /tmp --matching magic --out /tmp/regolith_cli_slam", "magic");
+}
+
+}  // namespace
