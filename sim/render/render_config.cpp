@@ -1,5 +1,6 @@
 // Parsing and validation of the renderer's config structs (renderer.h).
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "sim/render/renderer.h"
@@ -7,6 +8,12 @@
 namespace regolith::sim {
 
 namespace {
+std::string Num(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 bool Fail(std::string* why, const std::string& message) {
   if (why) *why = message;
   return false;
@@ -36,10 +43,10 @@ bool Lighting::IsValid(std::string* why) const {
   if (!std::isfinite(sun_azimuth_rad))
     return Fail(why, "lighting: sun_azimuth must be finite, got " + std::to_string(sun_azimuth_rad));
   if (!(sun_elevation_rad > 0.0))
-    return Fail(why, "lighting: sun_elevation " + std::to_string(sun_elevation_rad * kToDeg) +
+    return Fail(why, "lighting: sun_elevation " + Num(sun_elevation_rad * kToDeg) +
                          " deg <= 0: sun below the horizon");
   if (!(sun_elevation_rad <= M_PI / 2))
-    return Fail(why, "lighting: sun_elevation " + std::to_string(sun_elevation_rad * kToDeg) + " deg > 90");
+    return Fail(why, "lighting: sun_elevation " + Num(sun_elevation_rad * kToDeg) + " deg > 90");
   if (!(sun_angular_radius_rad >= 0.0 && sun_angular_radius_rad < 0.2))
     return Fail(why, "lighting: sun_angular_radius must be in [0, 0.2) rad, got " +
                          std::to_string(sun_angular_radius_rad));
