@@ -1,7 +1,6 @@
 #pragma once
 // Counter-based random numbers: every draw is a pure function of (key, counter), so images do not
 // depend on thread scheduling or tile order (DESIGN.md §3 determinism).
-#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -26,14 +25,5 @@ inline uint64_t StreamId(const std::string& name) {
 
 /// Uniform in [0, 1) from the top 24 bits.
 inline float UnitFloat(uint64_t bits) { return static_cast<float>(bits >> 40) * (1.0f / 16777216.0f); }
-
-/// Two independent standard normals from one 64-bit hash (Box–Muller on two 24-bit uniforms).
-inline void TwoNormals(uint64_t bits, float* n0, float* n1) {
-  const float u1 = (static_cast<float>(bits >> 40) + 0.5f) * (1.0f / 16777216.0f);
-  const float u2 = static_cast<float>((bits >> 8) & 0xFFFFFFu) * (1.0f / 16777216.0f);
-  const float r = std::sqrt(-2.0f * std::log(u1));
-  *n0 = r * std::cos(6.2831853f * u2);
-  *n1 = r * std::sin(6.2831853f * u2);
-}
 
 }  // namespace regolith::sim

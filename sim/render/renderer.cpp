@@ -1,5 +1,6 @@
 #include "sim/render/renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 #include <stdexcept>
@@ -21,8 +22,9 @@ struct StereoRenderer::State {
   std::vector<Eigen::Vector2f> offsets;
   DistortedRayTable distorted;
   mutable std::mutex sun_mutex;
-  mutable std::shared_ptr<const SunVisibilityMap> sun_map;  // for sun_key
-  mutable Eigen::Vector4d sun_key = Eigen::Vector4d::Zero();
+  // The last few sun maps, most recent first: scenarios alternate between a few lightings.
+  static constexpr size_t kSunMapCache = 4;
+  mutable std::vector<std::pair<Eigen::Vector4d, std::shared_ptr<const SunVisibilityMap>>> sun_maps;
 };
 
 StereoRenderer::StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config)
@@ -40,19 +42,39 @@ StereoRenderer::StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig 
 
 StereoRenderer::~StereoRenderer() = default;
 
+namespace {
+
+/// The cached sun map for this lighting, built (outside the lock) when missing.
+std::shared_ptr<const SunVisibilityMap> SunMapFor(const RayScene& scene, const terrain::Terrain& terrain,
+                                                  const Lighting& lighting, int samples, std::mutex* mutex,
+                                                  std::vector<std::pair<Eigen::Vector4d, std::shared_ptr<const SunVisibilityMap>>>* cache,
+                                                  size_t capacity) {
+  const Eigen::Vector4d key(lighting.sun_azimuth_rad, lighting.sun_elevation_rad, lighting.sun_angular_radius_rad,
+                            samples);
+  {
+    std::lock_guard<std::mutex> lock(*mutex);
+    for (size_t i = 0; i < cache->size(); ++i) {
+      if ((*cache)[i].first != key) continue;
+      std::rotate(cache->begin(), cache->begin() + i, cache->begin() + i + 1);  // most recent first
+      return cache->front().second;
+    }
+  }
+  auto map = std::make_shared<const SunVisibilityMap>(scene, terrain.height, lighting.SunDirectionWorld().cast<float>(),
+                                                      static_cast<float>(lighting.sun_angular_radius_rad), samples);
+  std::lock_guard<std::mutex> lock(*mutex);
+  cache->insert(cache->begin(), {key, map});
+  if (cache->size() > capacity) cache->pop_back();
+  return map;
+}
+
+}  // namespace
+
 void StereoRenderer::PrepareLighting(const Lighting& lighting) const {
   std::string why;
   if (!lighting.IsValid(&why)) throw std::invalid_argument(why);
   if (config_.shadows != ShadowMode::kSunMap) return;
-  const Eigen::Vector4d wanted(lighting.sun_azimuth_rad, lighting.sun_elevation_rad,
-                               lighting.sun_angular_radius_rad, config_.soft_shadow_samples);
-  std::lock_guard<std::mutex> lock(state_->sun_mutex);
-  if (state_->sun_map && state_->sun_key == wanted) return;
-  state_->sun_map.reset();  // free the old map before building the new one
-  state_->sun_map = std::make_shared<SunVisibilityMap>(
-      *scene_, terrain_.height, lighting.SunDirectionWorld().cast<float>(),
-      static_cast<float>(lighting.sun_angular_radius_rad), config_.soft_shadow_samples);
-  state_->sun_key = wanted;
+  SunMapFor(*scene_, terrain_, lighting, config_.soft_shadow_samples, &state_->sun_mutex, &state_->sun_maps,
+            State::kSunMapCache);
 }
 
 namespace {
@@ -69,16 +91,16 @@ struct ShadingHandle {
 
 RenderedView StereoRenderer::TraceRadiance(const Eigen::Isometry3d& T_world_cam, const Lighting& lighting,
                                            uint64_t noise_stream) const {
-  PrepareLighting(lighting);
+  std::string why;
+  if (!lighting.IsValid(&why)) throw std::invalid_argument(why);
   ShadingHandle h;
   ViewShading& sh = h.shading;
   sh.scene = scene_.get();
   sh.terrain = &terrain_;
   sh.reflectance = &state_->reflectance;
-  if (config_.shadows == ShadowMode::kSunMap) {
-    std::lock_guard<std::mutex> lock(state_->sun_mutex);
-    h.sun_map = state_->sun_map;
-  }
+  if (config_.shadows == ShadowMode::kSunMap)
+    h.sun_map = SunMapFor(*scene_, terrain_, lighting, config_.soft_shadow_samples, &state_->sun_mutex,
+                          &state_->sun_maps, State::kSunMapCache);
   sh.sun_map = h.sun_map.get();
   sh.distorted = state_->camera.HasDistortion() ? &state_->distorted : nullptr;
   sh.offsets = state_->offsets;

@@ -86,5 +86,17 @@ TEST(Determinism, SoftShadowsAndRaysModeAreDeterministicToo) {
   EXPECT_EQ(cv::norm(v1.image, v2.image, cv::NORM_INF), 0.0);
 }
 
+TEST(Determinism, SunMapCacheGivesTheSameImagesWhenLightingAlternates) {
+  const terrain::Terrain t = BumpyTerrain();
+  const StereoRenderer r(t, testing::SmallRig(), RenderConfig{});
+  const Lighting a = testing::Sun(120, 30), b = testing::Sun(250, 55);
+  const Eigen::Isometry3d T = testing::LookDown({1.2, 0.1, 2.0});
+  const RenderedView first = r.RenderView(T, a, 1);
+  const RenderedView other = r.RenderView(T, b, 1);
+  const RenderedView again = r.RenderView(T, a, 1);
+  EXPECT_EQ(cv::norm(first.image, again.image, cv::NORM_INF), 0.0) << "lighting A after B must match A";
+  EXPECT_GT(cv::norm(first.image, other.image, cv::NORM_L1), 0.0) << "another sun gives another image";
+}
+
 }  // namespace
 }  // namespace regolith::sim
