@@ -31,7 +31,7 @@ int64_t RayScene::CastBare(const Eigen::Isometry3d& T_world_cam, const PinholeCa
           alignas(64) int valid[16];
           alignas(64) RTCRayHit16 rh;
           for (int i = 0; i < 16; ++i) {
-            const int u = tx * 8 + (i & 7), v = ty * 8 + half * 2 + (i >> 3);
+            const int u = tx * 8 + (half & 1) * 4 + (i & 3), v = ty * 8 + (half >> 1) * 4 + (i >> 2);
             valid[i] = (u < camera.width && v < camera.height) ? -1 : 0;
             const Eigen::Vector3f d = R * Eigen::Vector3f(static_cast<float>((u - camera.cx) / camera.fx),
                                                           static_cast<float>((v - camera.cy) / camera.fy), 1.0f);

@@ -24,8 +24,8 @@ struct PacketPixels {
 PacketPixels PixelsOf(const PinholeCamera& cam, int tx, int ty, int part) {
   PacketPixels px;
   for (int i = 0; i < kPacketSize; ++i) {
-    px.u[i] = tx * kTile + (i & 7);
-    px.v[i] = ty * kTile + part * 2 + (i >> 3);
+    px.u[i] = tx * kTile + (part & 1) * 4 + (i & 3);
+    px.v[i] = ty * kTile + (part >> 1) * 4 + (i >> 2);
     px.valid[i] = (px.u[i] < cam.width && px.v[i] < cam.height) ? -1 : 0;
   }
   return px;
