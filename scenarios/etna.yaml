@@ -31,6 +31,7 @@ quick:                         # CI form: small terrain and images, the same pat
   path:
     start: [0, -1.5]
     speed_mps: 0.4
+    max_yaw_rate_dps: 45          # tight CI corners at full speed
     segments:
       - stop: {duration_s: 2}
       - circle: {center: [1.5, -1.5], radius_m: 1.5, turn: cw}

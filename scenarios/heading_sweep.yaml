@@ -23,6 +23,7 @@ quick:
   path:
     start: [-2, 0]
     speed_mps: 0.4
+    max_yaw_rate_dps: 45          # tight CI corners at full speed
     segments:
       - line: {to: [2, 0]}
       - waypoints: [[3, 0], [3, 2], [-3, 2], [-3, 0]]

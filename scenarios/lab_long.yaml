@@ -25,6 +25,7 @@ quick:
   path:
     start: [-2, -2]
     speed_mps: 0.3
+    max_yaw_rate_dps: 45          # tight CI corners at full speed
     segments:
       - stop: {duration_s: 2}
       - waypoints: [[2, -2], [2, 2], [-2, 2], [-2, -1.7]]

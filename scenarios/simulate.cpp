@@ -104,8 +104,8 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
     time.render_s += Since(t0);
 
     t0 = Clock::now();
-    euroc.AddStereoFrame(t_ns, pair.left.image, pair.right.image);
-    if (kitti) kitti->AddStereoFrame(t_ns, pair.left.image, pair.right.image, pair.T_world_left);
+    const auto pngs = euroc.AddStereoFrame(t_ns, pair.left.image, pair.right.image);
+    if (kitti) kitti->LinkStereoFrame(t_ns, pngs[0], pngs[1], pair.T_world_left);  // no re-encoding
     if (options.write_depth) sim::WriteDepthExr(depth_dir + "/" + std::to_string(t_ns) + ".exr", pair.left.depth);
     time.write_s += Since(t0);
     if (options.compute_overlap) {

@@ -19,6 +19,7 @@ void WriteDepthExr(const std::string& path, const cv::Mat& depth) {
     Imf::Header header(d.cols, d.rows);
     header.channels().insert("Z", Imf::Channel(Imf::FLOAT));
     header.compression() = Imf::ZIP_COMPRESSION;
+    header.zipCompressionLevel() = 1;  // lossless either way; level 1 is several times faster
     Imf::FrameBuffer frame;
     frame.insert("Z", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(const_cast<float*>(d.ptr<float>())),
                                  sizeof(float), sizeof(float) * d.cols));

@@ -113,16 +113,20 @@ EurocWriter::EurocWriter(const std::string& dir, const StereoRigConfig& rig, dou
   WriteText(mav0_ + "/body.yaml", "# Body frame definition\ncomment: The body frame is the IMU frame (imu0).\n");
 }
 
-void EurocWriter::AddStereoFrame(int64_t t_ns, const cv::Mat& left, const cv::Mat& right) {
+std::array<std::string, 2> EurocWriter::AddStereoFrame(int64_t t_ns, const cv::Mat& left,
+                                                       const cv::Mat& right) {
   const std::string name = std::to_string(t_ns) + ".png";
   const cv::Mat* images[2] = {&left, &right};
+  std::array<std::string, 2> paths;
   for (int cam = 0; cam < 2; ++cam) {
-    WritePng(mav0_ + "/cam" + std::to_string(cam) + "/data/" + name, *images[cam]);
+    paths[cam] = mav0_ + "/cam" + std::to_string(cam) + "/data/" + name;
+    WritePng(paths[cam], *images[cam]);
     cam_csv_[cam] << t_ns << ',' << name << '\n';
     cam_csv_[cam].flush();
     if (!cam_csv_[cam]) throw std::runtime_error(mav0_ + "/cam" + std::to_string(cam) + "/data.csv: write failed");
   }
   frame_t_ns_.push_back(t_ns);
+  return paths;
 }
 
 void EurocWriter::WriteImu(const std::vector<ImuMeasurement>& samples) const {

@@ -7,6 +7,7 @@
 //   DIR/mav0/state_groundtruth_estimate0/data.csv, sensor.yaml
 // Body = IMU frame (imu0's T_BS is the identity), as in EuRoC.
 #include <opencv2/core.hpp>
+#include <array>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -23,7 +24,8 @@ class EurocWriter {
   EurocWriter(const std::string& dir, const StereoRigConfig& rig, double camera_rate_hz,
               const ImuConfig& imu);
   /// Writes cam0/cam1 PNGs (CV_8UC1) named by the timestamp and appends to both data.csv files.
-  void AddStereoFrame(int64_t t_ns, const cv::Mat& left, const cv::Mat& right);
+  /// Returns the two PNG paths written.
+  std::array<std::string, 2> AddStereoFrame(int64_t t_ns, const cv::Mat& left, const cv::Mat& right);
   void WriteImu(const std::vector<ImuMeasurement>& samples) const;
   void WriteGroundTruth(const std::vector<GroundTruthState>& states) const;
   /// ORB-SLAM3-style times file: one cam0 timestamp [ns] per line.

@@ -58,17 +58,38 @@ KittiWriter::KittiWriter(const std::string& dir, const StereoRigConfig& rig) : d
   poses_ = OpenOrThrow(dir + "/poses.txt");
 }
 
-void KittiWriter::AddStereoFrame(int64_t t_ns, const cv::Mat& left, const cv::Mat& right,
-                                 const Eigen::Isometry3d& T_world_left) {
+std::string KittiWriter::ImagePath(int cam) const {
   char name[16];
   std::snprintf(name, sizeof(name), "%06d.png", index_);
+  return dir_ + "/image_" + std::to_string(cam) + "/" + name;
+}
+
+void KittiWriter::AddStereoFrame(int64_t t_ns, const cv::Mat& left, const cv::Mat& right,
+                                 const Eigen::Isometry3d& T_world_left) {
   const cv::Mat* images[2] = {&left, &right};
   for (int cam = 0; cam < 2; ++cam) {
-    const std::string path = dir_ + "/image_" + std::to_string(cam) + "/" + name;
+    const std::string path = ImagePath(cam);
     if (!cv::imwrite(path, *images[cam], {cv::IMWRITE_PNG_COMPRESSION, 1})) {
       throw std::runtime_error(path + ": cannot write PNG");
     }
   }
+  AppendTimeAndPose(t_ns, T_world_left);
+}
+
+void KittiWriter::LinkStereoFrame(int64_t t_ns, const std::string& left_png,
+                                  const std::string& right_png, const Eigen::Isometry3d& T_world_left) {
+  const std::string* sources[2] = {&left_png, &right_png};
+  for (int cam = 0; cam < 2; ++cam) {
+    const std::string path = ImagePath(cam);
+    std::error_code ec;
+    std::filesystem::create_hard_link(*sources[cam], path, ec);
+    if (ec) std::filesystem::copy_file(*sources[cam], path, std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec) throw std::runtime_error(path + ": cannot link or copy " + *sources[cam] + " (" + ec.message() + ")");
+  }
+  AppendTimeAndPose(t_ns, T_world_left);
+}
+
+void KittiWriter::AppendTimeAndPose(int64_t t_ns, const Eigen::Isometry3d& T_world_left) {
   if (index_ == 0) T_first_world_ = T_world_left.inverse();
   char time[32];
   std::snprintf(time, sizeof(time), "%.6e", static_cast<double>(t_ns) * 1e-9);

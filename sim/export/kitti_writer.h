@@ -23,9 +23,14 @@ class KittiWriter {
   KittiWriter(const std::string& dir, const StereoRigConfig& rig);
   void AddStereoFrame(int64_t t_ns, const cv::Mat& left, const cv::Mat& right,
                       const Eigen::Isometry3d& T_world_left);
+  /// Same, but links (or copies) already written PNGs instead of encoding the images again.
+  void LinkStereoFrame(int64_t t_ns, const std::string& left_png, const std::string& right_png,
+                       const Eigen::Isometry3d& T_world_left);
   int frames() const { return index_; }
 
  private:
+  void AppendTimeAndPose(int64_t t_ns, const Eigen::Isometry3d& T_world_left);
+  std::string ImagePath(int cam) const;
   std::string dir_;
   std::ofstream times_;
   std::ofstream poses_;
