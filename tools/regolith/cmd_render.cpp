@@ -62,7 +62,7 @@ int Run(const RenderArgs& a) {
   std::cout << "render " << a.preset << " seed " << a.seed << " at (" << a.x << ", " << a.y << ") yaw " << a.yaw_deg
             << " deg, sun az " << a.sun_azimuth_deg << " el " << a.sun_elevation_deg << ", brdf " << a.brdf
             << ", spp " << a.spp << ": terrain + BVH " << secs(t1 - t0) << " s, pair " << secs(t2 - t1) << " s\n"
-            << "wrote " << a.out << "/{left.png, right.png, depth.exr, semantic.png, camera.yaml}\n";
+            << "wrote " << a.out << "/{left.png, right.png, depth.exr, semantic.png, camera.yaml, preview.png}\n";
   return 0;
 }
 

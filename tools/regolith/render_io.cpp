@@ -1,7 +1,9 @@
 #include "tools/regolith/render_io.h"
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -48,6 +50,27 @@ void WriteMatrix(std::ostream& out, const char* name, const Eigen::Matrix4d& M) 
     out << "  - [" << M(r, 0) << ", " << M(r, 1) << ", " << M(r, 2) << ", " << M(r, 3) << "]\n";
 }
 
+
+// Left | right | depth side by side for a quick look: inverse depth through the turbo colour
+// map (near = warm), sky black.
+cv::Mat MakePreview(const sim::StereoPair& pair) {
+  const cv::Mat& z = pair.left.depth;
+  cv::Mat inverse(z.size(), CV_8UC1, cv::Scalar(0));
+  constexpr float kNearM = 1.0f;  // 1/z is scaled so that z = 1 m maps to full scale
+  for (int v = 0; v < z.rows; ++v) {
+    for (int u = 0; u < z.cols; ++u) {
+      const float d = z.at<float>(v, u);
+      if (d > 0.f) inverse.at<uint8_t>(v, u) = cv::saturate_cast<uint8_t>(255.f * std::min(1.f, kNearM / d));
+    }
+  }
+  cv::Mat depth_color, left, right, preview;
+  cv::applyColorMap(inverse, depth_color, cv::COLORMAP_TURBO);
+  depth_color.setTo(cv::Scalar::all(0), z <= 0.f);
+  cv::cvtColor(pair.left.image, left, cv::COLOR_GRAY2BGR);
+  cv::cvtColor(pair.right.image, right, cv::COLOR_GRAY2BGR);
+  cv::hconcat(std::vector<cv::Mat>{left, right, depth_color}, preview);
+  return preview;
+}
 }  // namespace
 
 void WriteStereoPair(const std::string& dir, const sim::StereoPair& pair, const sim::StereoRigConfig& rig) {
@@ -56,6 +79,7 @@ void WriteStereoPair(const std::string& dir, const sim::StereoPair& pair, const 
   WritePng(out / "right.png", pair.right.image);
   WritePng(out / "semantic.png", pair.left.semantic);  // raw ids: 0 sky, 1 ground, 2 rock, 3 wall
   sim::WriteExrFloat((out / "depth.exr").string(), pair.left.depth, "Z");
+  WritePng(out / "preview.png", MakePreview(pair));
   const sim::PinholeCamera cam = rig.Camera();
   const std::filesystem::path yaml = out / "camera.yaml";
   std::ofstream f(yaml);
