@@ -43,6 +43,30 @@ void WriteTextFile(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
+/// Where each rendered frame goes; null / empty members are skipped.
+struct FrameSinks {
+  sim::EurocWriter* euroc;
+  sim::KittiWriter* kitti;
+  std::string depth_dir;
+  sim::FrameOverlap* overlap;
+};
+
+void WriteFrame(int64_t t_ns, const sim::StereoPair& pair, const FrameSinks& sinks,
+                SimulateTimings* time) {
+  auto t0 = Clock::now();
+  const auto pngs = sinks.euroc->AddStereoFrame(t_ns, pair.left.image, pair.right.image);
+  if (sinks.kitti) sinks.kitti->LinkStereoFrame(t_ns, pngs[0], pngs[1], pair.T_world_left);  // no re-encoding
+  if (!sinks.depth_dir.empty()) {
+    sim::WriteDepthExr(sinks.depth_dir + "/" + std::to_string(t_ns) + ".exr", pair.left.depth);
+  }
+  time->write_s += Since(t0);
+  if (sinks.overlap) {
+    t0 = Clock::now();
+    sinks.overlap->AddFrame(t_ns, pair.T_world_left, pair.left.depth);
+    time->overlap_s += Since(t0);
+  }
+}
+
 }  // namespace
 
 int FrameCount(const Scenario& s, double path_duration_s, int extra_max_frames) {
@@ -75,7 +99,6 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   const int64_t end_ns = FrameTimeNs(s, frames - 1);
   std::vector<sim::ImuMeasurement> imu = sim::SimulateImu(trajectory, s.imu, s.seed);
   while (!imu.empty() && imu.back().t_ns > end_ns) imu.pop_back();
-  const std::vector<sim::GroundTruthState> states = GroundTruthStates(trajectory, imu);
   time.motion_s = Since(t0);
 
   t0 = Clock::now();
@@ -94,6 +117,8 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   time.write_s += Since(t0);
 
   sim::FrameOverlap overlap(s.rig.Camera(), options.overlap);
+  FrameSinks sinks{&euroc, kitti.get(), options.write_depth ? depth_dir : "",
+                   options.compute_overlap ? &overlap : nullptr};
   std::vector<int64_t> frame_t_ns;
   std::vector<Eigen::Isometry3d> frame_T_world_body;
   for (int k = 0; k < frames; ++k) {
@@ -102,17 +127,7 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
     t0 = Clock::now();
     const sim::StereoPair pair = renderer.Render(body.T_world_body, s.LightingAt(t_ns * 1e-9), k);
     time.render_s += Since(t0);
-
-    t0 = Clock::now();
-    const auto pngs = euroc.AddStereoFrame(t_ns, pair.left.image, pair.right.image);
-    if (kitti) kitti->LinkStereoFrame(t_ns, pngs[0], pngs[1], pair.T_world_left);  // no re-encoding
-    if (options.write_depth) sim::WriteDepthExr(depth_dir + "/" + std::to_string(t_ns) + ".exr", pair.left.depth);
-    time.write_s += Since(t0);
-    if (options.compute_overlap) {
-      t0 = Clock::now();
-      overlap.AddFrame(t_ns, pair.T_world_left, pair.left.depth);
-      time.overlap_s += Since(t0);
-    }
+    WriteFrame(t_ns, pair, sinks, &time);
     frame_t_ns.push_back(t_ns);
     frame_T_world_body.push_back(body.T_world_body);
     if (progress) progress(k + 1, frames);
@@ -120,7 +135,7 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
 
   t0 = Clock::now();
   euroc.WriteImu(imu);
-  euroc.WriteGroundTruth(states);
+  euroc.WriteGroundTruth(GroundTruthStates(trajectory, imu));
   euroc.WriteTimestamps(out_dir + "/timestamps.txt");
   sim::WriteTumTrajectory(out_dir + "/groundtruth.tum", frame_t_ns, frame_T_world_body);
   time.write_s += Since(t0);

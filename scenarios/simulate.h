@@ -23,7 +23,7 @@ struct SimulateOptions {
 struct SimulateTimings {
   double terrain_s = 0.0;   ///< terrain::Generate
   double scene_s = 0.0;     ///< renderer construction (Embree scene build)
-  double motion_s = 0.0;    ///< trajectory + IMU + ground truth states
+  double motion_s = 0.0;    ///< trajectory + IMU (ground-truth states are timed as writing)
   double render_s = 0.0;    ///< StereoRenderer::Render over all frames
   double write_s = 0.0;     ///< PNG/EXR/CSV/YAML writing
   double overlap_s = 0.0;   ///< frame_overlap.csv computation

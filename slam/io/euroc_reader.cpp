@@ -103,20 +103,14 @@ EurocDataset::~EurocDataset() = default;
 EurocDataset::EurocDataset(EurocDataset&&) noexcept = default;
 EurocDataset& EurocDataset::operator=(EurocDataset&&) noexcept = default;
 
-EurocDataset EurocDataset::Open(const std::string& dir) {
-  EurocDataset d;
-  d.mav0_ = FindMav0(dir);
-  const EurocCamera c0 = ReadEurocCameraYaml(d.mav0_ + "/cam0/sensor.yaml");
-  const EurocCamera c1 = ReadEurocCameraYaml(d.mav0_ + "/cam1/sensor.yaml");
-  d.imu_noise_ = ReadEurocImuYaml(d.mav0_ + "/imu0/sensor.yaml");
-  if (c0.width != c1.width || c0.height != c1.height) {
-    throw std::runtime_error(d.mav0_ + "/cam1/sensor.yaml: resolution differs from cam0's");
-  }
-  d.camera_rate_hz_ = c0.rate_hz;
+/// The rectified stereo calibration of a EuRoC pair; fills *rectify when the pair needs remapping.
+StereoCalibration EurocDataset::StereoCalibrationOf(const EurocCamera& c0, const EurocCamera& c1,
+                                                    const Eigen::Isometry3d& T_body_imu,
+                                                    std::unique_ptr<Rectification>* rectify) {
   // Body = IMU frame, as in EuRoC (its imu0 T_BS is the identity, but do not rely on it).
-  const Eigen::Isometry3d T_imu_cam0 = d.imu_noise_.T_body_imu.inverse() * c0.T_body_cam;
+  const Eigen::Isometry3d T_imu_cam0 = T_body_imu.inverse() * c0.T_body_cam;
   const Eigen::Isometry3d T_c0_c1 = c0.T_body_cam.inverse() * c1.T_body_cam;
-  StereoCalibration& cal = d.calibration_;
+  StereoCalibration cal;
   cal.width = c0.width;
   cal.height = c0.height;
   if (AlreadyRectified(c0, c1, T_c0_c1)) {
@@ -133,11 +127,11 @@ EurocDataset EurocDataset::Open(const std::string& dir) {
     const cv::Size size(c0.width, c0.height);
     cv::stereoRectify(CameraMatrix(c0), c0.distortion, CameraMatrix(c1), c1.distortion, size, R, T,
                       R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0);
-    d.rectify_ = std::make_unique<Rectification>();
+    (*rectify) = std::make_unique<Rectification>();
     cv::initUndistortRectifyMap(CameraMatrix(c0), c0.distortion, R1, P1, size, CV_32FC1,
-                                d.rectify_->map_x[0], d.rectify_->map_y[0]);
+                                (*rectify)->map_x[0], (*rectify)->map_y[0]);
     cv::initUndistortRectifyMap(CameraMatrix(c1), c1.distortion, R2, P2, size, CV_32FC1,
-                                d.rectify_->map_x[1], d.rectify_->map_y[1]);
+                                (*rectify)->map_x[1], (*rectify)->map_y[1]);
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) cal.K(r, c) = P1.at<double>(r, c);
     }
@@ -150,6 +144,21 @@ EurocDataset EurocDataset::Open(const std::string& dir) {
     T_cam0_rect.linear() = R1e.transpose();  // p_rect = R1 p_cam0
     cal.T_body_cam = T_imu_cam0 * T_cam0_rect;
   }
+  return cal;
+}
+
+EurocDataset EurocDataset::Open(const std::string& dir) {
+  EurocDataset d;
+  d.mav0_ = FindMav0(dir);
+  const EurocCamera c0 = ReadEurocCameraYaml(d.mav0_ + "/cam0/sensor.yaml");
+  const EurocCamera c1 = ReadEurocCameraYaml(d.mav0_ + "/cam1/sensor.yaml");
+  d.imu_noise_ = ReadEurocImuYaml(d.mav0_ + "/imu0/sensor.yaml");
+  if (c0.width != c1.width || c0.height != c1.height) {
+    throw std::runtime_error(d.mav0_ + "/cam1/sensor.yaml: resolution differs from cam0's");
+  }
+  d.camera_rate_hz_ = c0.rate_hz;
+  d.calibration_ = StereoCalibrationOf(c0, c1, d.imu_noise_.T_body_imu, &d.rectify_);
+  const StereoCalibration& cal = d.calibration_;
   std::string why;
   if (!cal.IsValid(&why)) throw std::runtime_error(d.mav0_ + ": invalid stereo calibration: " + why);
 

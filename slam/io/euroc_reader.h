@@ -72,6 +72,9 @@ class EurocDataset {
 
  private:
   EurocDataset();
+  static StereoCalibration StereoCalibrationOf(const EurocCamera& c0, const EurocCamera& c1,
+                                               const Eigen::Isometry3d& T_body_imu,
+                                               std::unique_ptr<Rectification>* rectify);
   struct FrameFiles {
     int64_t t_ns = 0;
     std::string left, right;
