@@ -111,7 +111,11 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   if (options.write_kitti) kitti = std::make_unique<sim::KittiWriter>(out_dir + "/kitti", s.rig);
   const std::string depth_dir = out_dir + "/depth";
   if (options.write_depth) std::filesystem::create_directories(depth_dir);
-  WriteScenarioYaml(s, out_dir + "/scenario.yaml");
+  Scenario effective = s;  // the values in effect include the command line's frame cap
+  if (options.max_frames > 0 && (s.max_frames == 0 || options.max_frames < s.max_frames)) {
+    effective.max_frames = options.max_frames;
+  }
+  WriteScenarioYaml(effective, out_dir + "/scenario.yaml");
   WriteTextFile(out_dir + "/orbslam3_stereo_inertial.yaml",
                 sim::OrbSlam3SettingsText(s.rig, s.camera_rate_hz, s.imu));
   time.write_s += Since(t0);
