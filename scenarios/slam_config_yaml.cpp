@@ -178,14 +178,12 @@ void ApplySlamOverrides(const YAML::Node& node, const std::string& file, SlamSet
   if (r.Has("odometry") && s->odometry != "simulated" && s->odometry != "vio") {
     r.Fail("odometry", "'" + s->odometry + "' is not one of simulated, vio");
   }
-  if (r.Has("matching")) {
-    std::string name;
-    r.Get("matching", &name);
-    try {
-      s->pipeline.matching = slam::ParseMatchingStrategy(name);
-    } catch (const std::invalid_argument&) {
-      r.Fail("matching", "'" + name + "' is not one of none, 3d, kf, both");
-    }
+  std::string matching = slam::ToString(s->pipeline.matching);
+  r.Get("matching", &matching);
+  try {
+    s->pipeline.matching = slam::ParseMatchingStrategy(matching);
+  } catch (const std::invalid_argument&) {
+    r.Fail("matching", "'" + matching + "' is not one of none, 3d, kf, both");
   }
   ReadSimulatedOdometry(r.Child("simulated_odometry"), &s->simulated_odometry);
   ReadDepth(r.Child("depth"), &s->pipeline.depth);
