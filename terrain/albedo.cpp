@@ -10,6 +10,7 @@
 
 #include "terrain/albedo.h"
 #include "terrain/noise.h"
+#include "terrain/noise_avx2.h"
 
 namespace regolith::terrain {
 namespace {
@@ -19,7 +20,35 @@ uint32_t LayerSeed(uint64_t seed, uint32_t layer) {
 }
 
 // One pebble per lattice cell with probability `density`: a disc inside the cell, albedo offset in
-// [-1, 1] (dark and bright clasts); 0 outside the disc.
+// [-1, 1] (dark and bright clasts); 0 outside the disc. Two layers (cells of s and s / 2.5), the
+// second at 0.7 weight, evaluated as two SIMD lanes (the scalar form below is the reference).
+#if defined(__SSE4_1__)
+/// The two pebble layers at once, p0 + 0.7·p1, bit-identical to the scalar sum (the
+/// same operations lane by lane); lanes 2 and 3 are unused.
+float PebbleLayers(float x, float y, float inv_cell, float density, const uint32_t seeds[2]) {
+  const __m128 inv = _mm_setr_ps(inv_cell, 2.5f * inv_cell, inv_cell, inv_cell);
+  const __m128 u = _mm_mul_ps(_mm_set1_ps(x), inv), v = _mm_mul_ps(_mm_set1_ps(y), inv);
+  const __m128 fu = _mm_floor_ps(u), fv = _mm_floor_ps(v);
+  const __m128i seed = _mm_setr_epi32(static_cast<int>(seeds[0]), static_cast<int>(seeds[1]), 0, 0);
+  const __m128i h = noise::detail::HashCell4(_mm_cvttps_epi32(fu), _mm_cvttps_epi32(fv), seed);
+  const __m128i g = noise::detail::HashCell4(h, _mm_set1_epi32(0x5bd1e995), seed);
+  const __m128i byte = _mm_set1_epi32(0xff);
+  const __m128 to_unit = _mm_set1_ps(1.0f / 255.0f);
+  const __m128 radius = _mm_add_ps(_mm_set1_ps(0.15f),
+                                   _mm_mul_ps(_mm_set1_ps(0.25f), _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(g, byte)), to_unit)));
+  const __m128 span = _mm_sub_ps(_mm_set1_ps(1.0f), _mm_mul_ps(_mm_set1_ps(2.0f), radius));
+  const __m128 cx = _mm_add_ps(radius, _mm_mul_ps(span, _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(g, 8), byte)), to_unit)));
+  const __m128 cy = _mm_add_ps(radius, _mm_mul_ps(span, _mm_mul_ps(_mm_cvtepi32_ps(_mm_and_si128(_mm_srli_epi32(g, 16), byte)), to_unit)));
+  const __m128 dx = _mm_sub_ps(_mm_sub_ps(u, fu), cx), dy = _mm_sub_ps(_mm_sub_ps(v, fv), cy);
+  const __m128 r2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+  const __m128 unit = _mm_mul_ps(_mm_cvtepi32_ps(_mm_srli_epi32(h, 8)), _mm_set1_ps(1.0f / 16777216.0f));
+  const __m128 inside = _mm_and_ps(_mm_cmplt_ps(unit, _mm_set1_ps(density)), _mm_cmple_ps(r2, _mm_mul_ps(radius, radius)));
+  const __m128 offset = _mm_sub_ps(_mm_mul_ps(_mm_cvtepi32_ps(_mm_srli_epi32(g, 24)), _mm_set1_ps(2.0f / 255.0f)), _mm_set1_ps(1.0f));
+  alignas(16) float p[4];
+  _mm_store_ps(p, _mm_and_ps(offset, inside));
+  return p[0] + 0.7f * p[1];
+}
+#else
 float Pebble(float x, float y, float inv_cell, float density, uint32_t seed) {
   const float u = x * inv_cell, v = y * inv_cell;
   const float fu = std::floor(u), fv = std::floor(v);
@@ -29,9 +58,16 @@ float Pebble(float x, float y, float inv_cell, float density, uint32_t seed) {
   const float cx = radius + (1.0f - 2.0f * radius) * (((g >> 8) & 0xffu) * (1.0f / 255.0f));
   const float cy = radius + (1.0f - 2.0f * radius) * (((g >> 16) & 0xffu) * (1.0f / 255.0f));
   const float dx = u - fu - cx, dy = v - fv - cy;
-  const bool inside = noise::ToUnit(h) < density && dx * dx + dy * dy <= radius * radius;
-  return inside ? ((g >> 24) * (2.0f / 255.0f)) - 1.0f : 0.0f;
+  // Branch-free: whether a cell holds a pebble is a coin flip, so a branch mispredicts half the time.
+  const bool inside = (noise::ToUnit(h) < density) & (dx * dx + dy * dy <= radius * radius);
+  const float offset = ((g >> 24) * (2.0f / 255.0f)) - 1.0f;
+  return offset * static_cast<float>(inside);  // -0 outside a dark pebble: the same albedo as +0
 }
+
+float PebbleLayers(float x, float y, float inv_cell, float density, const uint32_t seeds[2]) {
+  return Pebble(x, y, inv_cell, density, seeds[0]) + 0.7f * Pebble(x, y, 2.5f * inv_cell, density, seeds[1]);
+}
+#endif
 
 }  // namespace
 
@@ -83,10 +119,13 @@ AlbedoField::AlbedoField(const AlbedoConfig& config, uint64_t seed) : config_(co
 float AlbedoField::At(const Eigen::Vector3f& p_world) const {
   const float x = p_world.x(), y = p_world.y();
   float variation = 0.0f;
-  for (int g = 0; g < lane_groups_; ++g) variation += noise::GradientSum4(x, y, lanes_[g]);
+  if (noise::HasAvx2()) {
+    variation = noise::GradientSumGroupsAvx2(x, y, lanes_, lane_groups_);
+  } else {
+    for (int g = 0; g < lane_groups_; ++g) variation += noise::GradientSum4(x, y, lanes_[g]);
+  }
   const float density = static_cast<float>(config_.pebble_density);
-  const float pebble = Pebble(x, y, inv_pebble_, density, layer_seed_[4]) +
-                       0.7f * Pebble(x, y, 2.5f * inv_pebble_, density, layer_seed_[5]);
+  const float pebble = PebbleLayers(x, y, inv_pebble_, density, layer_seed_ + 4);
   const float albedo = static_cast<float>(config_.mean) * (1.0f + variation) *
                        (1.0f + static_cast<float>(config_.pebble_contrast) * pebble);
   return std::clamp(albedo, 0.01f, 1.0f);

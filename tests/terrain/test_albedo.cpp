@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "terrain/albedo.h"
+#include "terrain/noise_avx2.h"
 #include "terrain/noise_simd.h"
 
 namespace regolith::terrain {
@@ -23,6 +24,26 @@ TEST(Noise, SimdLanesEqualScalarGradientNoise) {
     for (int l = 0; l < 4; ++l)
       expected += lanes.weight[l] * noise::Gradient2(x * lanes.freq[l] + lanes.offset[l], y * lanes.freq[l] - lanes.offset[l], lanes.seed[l]);
     EXPECT_NEAR(noise::GradientSum4(x, y, lanes), expected, 1e-6f) << "at " << x << ", " << y;
+  }
+}
+
+TEST(Noise, Avx2GroupsEqualSseGroupsBitForBit) {
+  if (!noise::HasAvx2()) GTEST_SKIP() << "no AVX2 on this CPU";
+  noise::Lanes4 groups[3];
+  for (int l = 0; l < 12; ++l) {
+    groups[l / 4].freq[l % 4] = 0.25f * (l + 1);
+    groups[l / 4].offset[l % 4] = 17.31f * l;
+    groups[l / 4].seed[l % 4] = 5u + 0x9e37u * l;
+    groups[l / 4].weight[l % 4] = 1.0f / (l + 1);
+  }
+  for (int n_groups = 1; n_groups <= 3; ++n_groups) {
+    for (int i = 0; i < 2000; ++i) {
+      const float x = -40.0f + 0.0437f * i, y = 13.0f - 0.0291f * i;
+      float expected = 0.0f;
+      for (int g = 0; g < n_groups; ++g) expected += noise::GradientSum4(x, y, groups[g]);
+      ASSERT_EQ(noise::GradientSumGroupsAvx2(x, y, groups, n_groups), expected)
+          << "groups " << n_groups << " at " << x << ", " << y;
+    }
   }
 }
 
