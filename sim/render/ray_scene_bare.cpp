@@ -5,6 +5,7 @@
 
 #include <atomic>
 
+#include "sim/render/packet_layout.h"
 #include "sim/render/ray_scene.h"
 #include "sim/render/ray_scene_impl.h"
 
@@ -27,11 +28,12 @@ int64_t RayScene::CastBare(const Eigen::Isometry3d& T_world_cam, const PinholeCa
     shadow_ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
     for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty) {
       for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx) {
-        for (int half = 0; half < 4; ++half) {  // 8x8 tile = 4 packets of 2 rows x 8 columns
+        for (int part = 0; part < packet_layout::kPacketsPerTile; ++part) {  // the renderer's packets
           alignas(64) int valid[16];
           alignas(64) RTCRayHit16 rh;
           for (int i = 0; i < 16; ++i) {
-            const int u = tx * 8 + (half & 1) * 4 + (i & 3), v = ty * 8 + (half >> 1) * 4 + (i >> 2);
+            int u, v;
+            packet_layout::Pixel(tx, ty, part, i, &u, &v);
             valid[i] = (u < camera.width && v < camera.height) ? -1 : 0;
             const Eigen::Vector3f d = R * Eigen::Vector3f(static_cast<float>((u - camera.cx) / camera.fx),
                                                           static_cast<float>((v - camera.cy) / camera.fy), 1.0f);

@@ -8,12 +8,13 @@
 #include <limits>
 
 #include "sim/render/hash_random.h"
+#include "sim/render/packet_layout.h"
 
 namespace regolith::sim {
 
 namespace {
 
-constexpr int kTile = 8;  // 8x8 pixel tiles = 4 packets of 2 rows x 8 columns
+constexpr int kTile = packet_layout::kTileSide;  // tiles of 4 packets (packet_layout.h)
 constexpr float kInvPi = 0.318309886f;
 
 struct PacketPixels {
@@ -24,8 +25,7 @@ struct PacketPixels {
 PacketPixels PixelsOf(const PinholeCamera& cam, int tx, int ty, int part) {
   PacketPixels px;
   for (int i = 0; i < kPacketSize; ++i) {
-    px.u[i] = tx * kTile + (part & 1) * 4 + (i & 3);
-    px.v[i] = ty * kTile + (part >> 1) * 4 + (i >> 2);
+    packet_layout::Pixel(tx, ty, part, i, &px.u[i], &px.v[i]);
     px.valid[i] = (px.u[i] < cam.width && px.v[i] < cam.height) ? -1 : 0;
   }
   return px;
@@ -136,7 +136,7 @@ void TraceTile(const ViewShading& sh, const PinholeCamera& cam, const Eigen::Mat
   const float inv_n = 1.0f / static_cast<float>(sh.shading_samples);
   alignas(64) RayPacket16 rays;
   alignas(64) HitPacket16 hits;
-  for (int part = 0; part < kTile / 2; ++part) {
+  for (int part = 0; part < packet_layout::kPacketsPerTile; ++part) {
     const PacketPixels px = PixelsOf(cam, tx, ty, part);
     if (px.valid[0] == 0) continue;  // the whole packet lies below the image
     float acc[kPacketSize] = {0.0f};
