@@ -93,6 +93,7 @@ AlbedoField::AlbedoField(const AlbedoConfig& config, uint64_t seed) : config_(co
   inv_speckle_ = static_cast<float>(1.0 / config.speckle_scale_m);
   inv_pebble_ = static_cast<float>(1.0 / config.pebble_scale_m);
   inv_rock_ = static_cast<float>(1.0 / config.rock_scale_m);
+  avx2_ = noise::HasAvx2();
   // Every octave is one SIMD lane: fBm octaves (gain 0.5, normalised to unit standard deviation:
   // variance (1 - 0.25^n) / 0.75 octaves) scaled by large_contrast, then two speckle octaves
   // (wavelengths s and 2s, weights 0.67, 0.33, unit deviation) scaled by speckle_contrast.
@@ -119,7 +120,7 @@ AlbedoField::AlbedoField(const AlbedoConfig& config, uint64_t seed) : config_(co
 float AlbedoField::At(const Eigen::Vector3f& p_world) const {
   const float x = p_world.x(), y = p_world.y();
   float variation = 0.0f;
-  if (noise::HasAvx2()) {
+  if (avx2_ && lane_groups_ > 1) {  // bit-identical to the SSE passes below
     variation = noise::GradientSumGroupsAvx2(x, y, lanes_, lane_groups_);
   } else {
     for (int g = 0; g < lane_groups_; ++g) variation += noise::GradientSum4(x, y, lanes_[g]);

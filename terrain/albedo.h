@@ -44,6 +44,7 @@ class AlbedoField {
   float inv_speckle_ = 0.0f;   // 1 / speckle_scale_m
   float inv_pebble_ = 0.0f;    // 1 / pebble_scale_m
   float inv_rock_ = 0.0f;      // 1 / rock_scale_m
+  bool avx2_ = false;          // noise::HasAvx2(), looked up once
 };
 
 }  // namespace regolith::terrain
