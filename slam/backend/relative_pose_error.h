@@ -55,7 +55,11 @@ class RelativePoseError {
     const Eigen::Matrix<T, 3, 1> p_ab_est = q_a_inverse * (p_b - p_a);
 
     const Eigen::Quaternion<T> q_meas_inverse = q_ab_meas_.template cast<T>().conjugate();
-    const Eigen::Quaternion<T> delta_q = q_meas_inverse * q_ab_est;
+    Eigen::Quaternion<T> delta_q = q_meas_inverse * q_ab_est;
+    // q and −q are the same rotation. Node quaternions on either side of a ±180° heading lie in
+    // opposite hemispheres, which would make 2·vec(δq) the antipode −φ of the small error φ and
+    // flip the rotation–translation cross terms of a correlated covariance: take w ≥ 0.
+    if (delta_q.w() < T(0)) delta_q.coeffs() = -delta_q.coeffs();
 
     Eigen::Map<Eigen::Matrix<T, 6, 1>> residuals(residuals_ptr);
     residuals.template head<3>() = T(2.0) * delta_q.vec();
