@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "scenarios/yaml_reader.h"
 #include "slam/backend/g2o_export.h"
 #include "slam/frontend/simulated_odometry.h"
 
@@ -74,6 +75,24 @@ void WriteMap(const slam::Pipeline& pipeline, const std::string& path) {
 }
 
 }  // namespace
+
+void ApplyDatasetScenario(const std::string& dataset_dir, SlamSettings* settings) {
+  const std::string file = dataset_dir + "/scenario.yaml";
+  if (!std::filesystem::exists(file)) return;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": malformed YAML: " + e.msg);
+  }
+  if (root["seed"]) {
+    MapReader reader(root, file, "");
+    uint64_t seed = settings->simulated_odometry.seed;
+    reader.Get("seed", &seed);
+    settings->simulated_odometry.seed = seed;
+  }
+  if (root["slam"]) ApplySlamOverrides(root["slam"], file, settings);
+}
 
 std::unique_ptr<slam::Odometry> MakeOdometry(const SlamSettings& settings, const slam::io::EurocDataset& dataset) {
   if (settings.odometry == "vio") {

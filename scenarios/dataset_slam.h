@@ -21,6 +21,12 @@ struct SlamRunResult {
   double wall_s = 0.0;                          ///< wall-clock time of the run [s]
 };
 
+/// Applies what a dataset written by `regolith simulate` says about SLAM: DIR/scenario.yaml's
+/// `seed` seeds the simulated odometry drift (so sweep variants and scenarios differ), then its
+/// `slam:` block overrides. No scenario.yaml (a recorded dataset): nothing changes. Throws
+/// naming the file for malformed YAML or bad values.
+void ApplyDatasetScenario(const std::string& dataset_dir, SlamSettings* settings);
+
 /// The odometry named in the settings; throws for one that is not available. `dataset`
 /// provides the ground truth SimulatedOdometry needs.
 std::unique_ptr<slam::Odometry> MakeOdometry(const SlamSettings& settings, const slam::io::EurocDataset& dataset);

@@ -68,6 +68,7 @@ void ReadGraph(MapReader r, slam::PoseGraphConfig* c) {
   r.Get("max_iterations", &c->max_iterations, Bound::Closed(1, 100000));
   r.Get("function_tolerance", &c->function_tolerance, Bound::Positive());
   r.Get("num_threads", &c->num_threads, Bound::Closed(1, 256));
+  r.Get("initial_trust_region_radius", &c->initial_trust_region_radius, Bound::Positive());
   r.Finish();
 }
 
@@ -153,6 +154,7 @@ YAML::Node ToYaml(const slam::PoseGraphConfig& c) {
   g["max_iterations"] = c.max_iterations;
   g["function_tolerance"] = c.function_tolerance;
   g["num_threads"] = c.num_threads;
+  g["initial_trust_region_radius"] = c.initial_trust_region_radius;
   return g;
 }
 

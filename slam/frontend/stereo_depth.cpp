@@ -98,7 +98,7 @@ Cloud::Ptr DepthToCloud(const cv::Mat& depth_m, const cv::Mat& left, const Stere
     const float* z = depth_m.ptr<float>(v);
     const uint8_t* grey = left.ptr<uint8_t>(v);
     for (int u = 0; u < depth_m.cols; u += stride) {
-      if (!(z[u] >= config.min_range_m && z[u] <= config.max_range_m)) continue;
+      if (!(z[u] > 0.f && z[u] >= config.min_range_m && z[u] <= config.max_range_m)) continue;  // 0 = no depth
       pcl::PointXYZRGB p;
       p.x = static_cast<float>((u - calib.cx()) * inv_fx * z[u]);
       p.y = static_cast<float>((v - calib.cy()) * inv_fy * z[u]);

@@ -1,5 +1,7 @@
 #include "slam/io/csv.h"
 
+#include <cmath>
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -68,6 +70,7 @@ double CsvDouble(const std::string& path, const CsvRow& row, size_t column) {
   char* end = nullptr;
   const double v = std::strtod(f.c_str(), &end);
   if (f.empty() || *end != '\0') Fail(path, row, column, "'" + f + "' is not a number");
+  if (!std::isfinite(v)) Fail(path, row, column, "'" + f + "' is not a finite number");
   return v;
 }
 

@@ -2,6 +2,7 @@
 // The interface the loop-closing matchers plug into (DESIGN.md §4 loop/match3d, loop/matchkf):
 // given a candidate pair of submaps and the prior on their relative pose, a matcher returns a
 // value that either carries the inter-submap constraint or says which check rejected it.
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -24,7 +25,8 @@ struct MatchResult {
   /// The measured relative pose of the older submap in the newer one, and its covariance
   /// (se3.h convention) — valid when accepted.
   Eigen::Isometry3d T_query_match = Eigen::Isometry3d::Identity();
-  Matrix6d cov = Matrix6d::Identity();
+  /// Must be set when accepted: the NaN default makes a forgotten covariance a rejection.
+  Matrix6d cov = Matrix6d::Constant(std::numeric_limits<double>::quiet_NaN());
   double score = 0.0;        ///< matcher-specific quality (fitness, inlier ratio) [-]
 };
 

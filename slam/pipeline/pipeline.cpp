@@ -18,6 +18,30 @@ std::vector<Eigen::Vector3f> CloudPoints(const Cloud& cloud) {
   return points;
 }
 
+// Empty when the frame fits the calibration, else why not (named by its time).
+std::string CheckFrame(const StereoFrame& frame, const StereoCalibration& calib) {
+  const std::string at = "frame t_ns=" + std::to_string(frame.t_ns) + ": ";
+  for (const auto* image : {&frame.left, &frame.right}) {
+    const char* side = image == &frame.left ? "left" : "right";
+    if (image->empty()) return at + side + " image is empty";
+    if (image->type() != CV_8UC1) return at + side + " image is not 8-bit grey (CV_8UC1)";
+    if (image->cols != calib.width || image->rows != calib.height) {
+      return at + side + " image is " + std::to_string(image->cols) + "x" + std::to_string(image->rows) +
+             ", the calibration says " + std::to_string(calib.width) + "x" + std::to_string(calib.height);
+    }
+  }
+  return "";
+}
+
+// Empty when a matcher's accepted result can enter the graph, else why not.
+std::string CheckMatch(const MatchResult& m) {
+  if (!m.T_query_match.matrix().allFinite()) return "matcher result: non-finite relative pose";
+  if (!m.cov.allFinite() || !IsCovariance(m.cov) || m.cov.llt().info() != Eigen::Success) {
+    return "matcher result: covariance is not symmetric positive definite";
+  }
+  return "";
+}
+
 }  // namespace
 
 Pipeline::Pipeline(const PipelineConfig& config, const StereoCalibration& calib,
@@ -38,6 +62,8 @@ void Pipeline::ProcessImu(const ImuSample& sample) { odometry_->ProcessImu(sampl
 // enters the pose graph and the candidate queue, and its candidates go to the matchers.
 FrameResult Pipeline::ProcessStereoFrame(const StereoFrame& frame) {
   FrameResult result;
+  result.reason = CheckFrame(frame, calib_);
+  if (!result.reason.empty()) return result;
   result.odometry = odometry_->ProcessFrame(frame);
   if (!result.odometry.valid) {
     result.reason = "odometry: " + result.odometry.reason;
@@ -126,7 +152,17 @@ void Pipeline::MatchCandidate(const Candidate& candidate) {
     return;
   }
   for (const auto& matcher : matchers_) {
-    const MatchResult m = matcher->Match(query, match, candidate.T_query_match);
+    // The prior from the current graph: an earlier loop in this batch may have moved the pair.
+    // The queued covariance is kept (the larger, conservative one).
+    const UncertainPose prior{SubmapPose(query.id).inverse() * SubmapPose(match.id), candidate.T_query_match.cov};
+    MatchResult m = matcher->Match(query, match, prior);
+    if (m.accepted) {
+      const std::string invalid = CheckMatch(m);
+      if (!invalid.empty()) {
+        m.accepted = false;
+        m.reason = invalid;
+      }
+    }
     ConstraintRecord r = record;
     r.modality = m.modality.empty() ? matcher->Modality() : m.modality;
     r.accepted = m.accepted;
@@ -134,8 +170,13 @@ void Pipeline::MatchCandidate(const Candidate& candidate) {
     r.T_query_match = m.T_query_match;
     r.cov = m.cov;
     if (m.accepted) {
+      // Under `both`, each modality that accepts adds its own edge: two independent measurements.
       r.edge_id = graph_.AddEdge(query.id, match.id, EdgeKind::kLoopSubmap, m.T_query_match, m.cov);
-      graph_.Optimize();
+      const OptimizeSummary summary = graph_.Optimize();
+      if (!summary.converged) {
+        warnings_.push_back("loop " + std::to_string(query.id) + "-" + std::to_string(match.id) +
+                            ": pose graph did not converge: " + summary.reason);
+      }
       for (const auto& s : submaps_) candidate_queue_.UpdatePose(s->id, graph_.Pose(s->id));
     }
     constraints_.push_back(r);

@@ -25,7 +25,7 @@ const SimulatedRun& GetRun(const std::string& scenario_file, bool quick, const s
   SimulateToDataset(run->scenario, run->dataset_dir, SimulateOptions{});
   run->dataset = std::make_unique<slam::io::EurocDataset>(slam::io::EurocDataset::Open(run->dataset_dir));
   SlamSettings effective = settings;
-  if (run->scenario.slam) ApplySlamOverrides(run->scenario.slam, scenario_file, &effective);
+  ApplyDatasetScenario(run->dataset_dir, &effective);
   run->slam = RunSlamOnDataset(*run->dataset, effective);
   WriteSlamOutputs(run->slam, effective, run->dataset_dir, run->slam_dir);
   slot = std::move(run);

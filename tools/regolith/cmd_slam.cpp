@@ -1,10 +1,8 @@
 // `regolith slam DATASET_DIR --odometry simulated|vio --matching none|3d|kf|both --out OUT`:
 // runs slam::Pipeline over a EuRoC/ASL folder and writes its trajectory, submaps, candidate
 // constraints, corrected map, pose graph and the config in effect.
-#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -24,15 +22,11 @@ struct SlamArgs {
   int64_t seed = -1;
 };
 
-// Settings in increasing precedence: defaults, the dataset's scenario.yaml `slam:` block
-// (written by `regolith simulate`), --config FILE, then the flags.
+// Settings in increasing precedence: defaults, the dataset's scenario.yaml (its seed, then its
+// `slam:` block; written by `regolith simulate`), --config FILE, then the flags.
 scenarios::SlamSettings ResolveSettings(const SlamArgs& args) {
   scenarios::SlamSettings settings;
-  const std::string scenario_file = args.dataset + "/scenario.yaml";
-  if (std::filesystem::exists(scenario_file)) {
-    const YAML::Node root = YAML::LoadFile(scenario_file);
-    if (root["slam"]) scenarios::ApplySlamOverrides(root["slam"], scenario_file, &settings);
-  }
+  scenarios::ApplyDatasetScenario(args.dataset, &settings);
   if (!args.config.empty()) settings = scenarios::ReadSlamSettingsFile(args.config, settings);
   if (!args.odometry.empty()) settings.odometry = args.odometry;
   if (!args.matching.empty()) settings.pipeline.matching = slam::ParseMatchingStrategy(args.matching);

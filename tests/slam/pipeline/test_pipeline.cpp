@@ -140,6 +140,68 @@ TEST(Pipeline, WithoutMatchersTheTrajectoryIsTheOdometryAndSubmapsFollowPathLeng
   }
 }
 
+// The graph the pipeline built from odometry alone is at its optimum: re-optimizing a copy must
+// not move any node (a wrong residual, edge direction or covariance would).
+TEST(Pipeline, TheOdometryOnlyGraphIsAtItsOptimum) {
+  const LoopRun run = RunLoop(false);
+  const PoseGraph& built = run.pipeline->graph();
+  PoseGraph copy(built.config());
+  for (int64_t id : built.NodeIds()) copy.AddNode(id, built.Kind(id), built.Pose(id));
+  for (const auto& e : built.Edges()) copy.AddEdge(e.from, e.to, e.kind, e.T_from_to, e.cov);
+  ASSERT_GE(built.NodeIds().size(), 5u);
+  const OptimizeSummary summary = copy.Optimize();
+  EXPECT_TRUE(summary.converged) << summary.reason;
+  for (int64_t id : built.NodeIds()) {
+    const Eigen::Isometry3d d = built.Pose(id).inverse() * copy.Pose(id);
+    EXPECT_LT(d.translation().norm(), 1e-6) << "node " << id;
+    EXPECT_LT(Eigen::AngleAxisd(d.rotation()).angle(), 1e-6) << "node " << id;
+  }
+}
+
+/// Accepts with a broken covariance: the pipeline must reject it, not abort or corrupt the graph.
+class BrokenMatcher : public LoopMatcher {
+ public:
+  std::string Modality() const override { return "broken"; }
+  MatchResult Match(const Submap&, const Submap&, const UncertainPose& prior) override {
+    MatchResult r;
+    r.accepted = true;
+    r.T_query_match = prior.T;  // cov left at its NaN default
+    return r;
+  }
+};
+
+TEST(Pipeline, AnInvalidMatcherResultIsRecordedAsRejected) {
+  SimulatedOdometryConfig drift;
+  auto odometry = std::make_unique<SimulatedOdometry>(drift);
+  const auto poses = SquareLoop();
+  for (size_t i = 0; i < poses.size(); ++i) odometry->AddGroundTruth(int64_t(i) * 100000000, poses[i]);
+  PipelineConfig config;
+  config.submap.max_path_m = 3.0;
+  std::vector<std::unique_ptr<LoopMatcher>> matchers;
+  matchers.push_back(std::make_unique<BrokenMatcher>());
+  Pipeline pipeline(config, MakeCalibration(), std::move(odometry), std::move(matchers));
+  for (size_t i = 0; i < poses.size(); ++i) pipeline.ProcessStereoFrame(MakeFrame(int64_t(i) * 100000000, int(i)));
+  pipeline.Finish();
+  ASSERT_FALSE(pipeline.constraints().empty());
+  for (const auto& c : pipeline.constraints()) {
+    EXPECT_FALSE(c.accepted);
+    EXPECT_NE(c.reason.find("covariance"), std::string::npos) << c.reason;
+  }
+}
+
+TEST(Pipeline, AFrameOfTheWrongSizeIsSkippedWithItsReason) {
+  auto odometry = std::make_unique<SimulatedOdometry>(SimulatedOdometryConfig{});
+  odometry->AddGroundTruth(0, Eigen::Isometry3d::Identity());
+  Pipeline pipeline(PipelineConfig{}, MakeCalibration(), std::move(odometry));
+  StereoFrame frame = MakeFrame(0, 0);
+  cv::resize(frame.left, frame.left, cv::Size(kWidth / 2, kHeight / 2));
+  const FrameResult r = pipeline.ProcessStereoFrame(frame);
+  EXPECT_FALSE(r.accepted);
+  EXPECT_NE(r.reason.find("left image is 80x60, the calibration says 160x120"), std::string::npos) << r.reason;
+  StereoFrame empty;
+  EXPECT_NE(pipeline.ProcessStereoFrame(empty).reason.find("empty"), std::string::npos);
+}
+
 TEST(Pipeline, ExactLoopConstraintsPullTheDriftedLoopClosed) {
   const LoopRun odometry_only = RunLoop(false);
   const LoopRun closed = RunLoop(true);
