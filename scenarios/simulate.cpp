@@ -43,6 +43,26 @@ void WriteTextFile(const std::string& path, const std::string& text) {
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
+/// Every file and folder SimulateToDataset writes at the top of `out_dir`.
+constexpr const char* kDatasetEntries[] = {
+    "mav0", "kitti", "depth", "frame_overlap.csv", "groundtruth.tum", "timestamps.txt",
+    "scenario.yaml", "orbslam3_stereo_inertial.yaml"};
+
+/// Removes what an earlier run wrote into `out_dir` (only the entries above; other files stay):
+/// the KITTI PNGs are hard links of the EuRoC ones, so rewriting them in place would break the
+/// links, and a shorter re-run must not leave frames of a longer earlier one behind.
+void RemovePreviousDataset(const std::string& out_dir) {
+  for (const char* name : kDatasetEntries) {
+    const std::filesystem::path entry = std::filesystem::path(out_dir) / name;
+    std::error_code ec;
+    std::filesystem::remove_all(entry, ec);
+    if (ec) {
+      throw std::runtime_error(entry.string() + ": cannot remove the earlier run's output (" +
+                               ec.message() + ")");
+    }
+  }
+}
+
 /// Where each rendered frame goes; null / empty members are skipped.
 struct FrameSinks {
   sim::EurocWriter* euroc;
@@ -88,6 +108,7 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   const auto t_start = Clock::now();
   SimulateResult result;
   SimulateTimings& time = result.timings;
+  RemovePreviousDataset(out_dir);
 
   auto t0 = Clock::now();
   const terrain::Terrain terrain = terrain::Generate(s.terrain);

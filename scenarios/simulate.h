@@ -46,6 +46,8 @@ int FrameCount(const Scenario& scenario, double path_duration_s, int extra_max_f
 int64_t FrameTimeNs(const Scenario& scenario, int k);
 
 /// Simulates `scenario` into `out_dir`; `progress(done, total)` is called after every frame.
+/// What an earlier run wrote there (mav0/, kitti/, depth/ and the top-level dataset files) is
+/// removed first; any other file in `out_dir` is left alone.
 /// Throws std::exception with a one-line message on any failure.
 SimulateResult SimulateToDataset(const Scenario& scenario, const std::string& out_dir,
                                  const SimulateOptions& options,

@@ -82,6 +82,8 @@ void KittiWriter::LinkStereoFrame(int64_t t_ns, const std::string& left_png,
   for (int cam = 0; cam < 2; ++cam) {
     const std::string path = ImagePath(cam);
     std::error_code ec;
+    std::filesystem::remove(path, ec);  // a link or file of an earlier run: link afresh
+    ec.clear();
     std::filesystem::create_hard_link(*sources[cam], path, ec);
     if (ec) std::filesystem::copy_file(*sources[cam], path, std::filesystem::copy_options::overwrite_existing, ec);
     if (ec) throw std::runtime_error(path + ": cannot link or copy " + *sources[cam] + " (" + ec.message() + ")");
