@@ -129,7 +129,14 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   t0 = Clock::now();
   sim::EurocWriter euroc(out_dir, s.rig, s.camera_rate_hz, s.imu);
   std::unique_ptr<sim::KittiWriter> kitti;
-  if (options.write_kitti) kitti = std::make_unique<sim::KittiWriter>(out_dir + "/kitti", s.rig);
+  if (options.write_kitti && s.rig.Camera().HasDistortion()) {
+    // KITTI's calib.txt has no distortion model: ideal P0/P1 next to distorted images would be
+    // silently wrong, so the layout is left out and the summary says why.
+    result.notices.push_back("kitti/ not written: the rig has lens distortion, which KITTI's "
+                             "calib.txt cannot describe (the EuRoC tree carries it)");
+  } else if (options.write_kitti) {
+    kitti = std::make_unique<sim::KittiWriter>(out_dir + "/kitti", s.rig);
+  }
   const std::string depth_dir = out_dir + "/depth";
   if (options.write_depth) std::filesystem::create_directories(depth_dir);
   Scenario effective = s;  // the values in effect include the command line's frame cap

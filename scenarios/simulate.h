@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "scenarios/scenario.h"
 #include "sim/export/frame_overlap.h"
@@ -13,7 +14,7 @@ namespace regolith::scenarios {
 
 struct SimulateOptions {
   int max_frames = 0;              ///< extra cap on stereo frames (0 = the scenario's own limits) [-]
-  bool write_kitti = true;         ///< also write DIR/kitti/
+  bool write_kitti = true;         ///< also write DIR/kitti/ (skipped with a notice if distorted)
   bool write_depth = true;         ///< write DIR/depth/<t_ns>.exr
   bool compute_overlap = true;     ///< write DIR/frame_overlap.csv
   sim::FrameOverlapConfig overlap;
@@ -35,6 +36,7 @@ struct SimulateResult {
   int imu_samples = 0;
   double sequence_duration_s = 0.0;  ///< time of the last frame [s]
   int overlap_pairs = 0;           ///< rows of frame_overlap.csv
+  std::vector<std::string> notices;  ///< what was asked for but left out, and why (for the summary)
   SimulateTimings timings;
   double RealTimeFactor() const { return timings.total_s > 0 ? sequence_duration_s / timings.total_s : 0.0; }
 };

@@ -56,7 +56,8 @@ std::string CameraSensorYaml(const StereoRigConfig& rig, int cam, double rate_hz
   s << "# General sensor definitions.\n"
     << "sensor_type: camera\n"
     << "comment: regolith simulated stereo head, " << (cam == 0 ? "left" : "right")
-    << " camera (rectified)\n\n"
+    << " camera" << (k.HasDistortion() ? " (lens distortion; rectified once undistorted)" : " (rectified)")
+    << "\n\n"
     << "# Sensor extrinsics wrt. the body-frame.\n"
     << TbsBlock(T_body_cam) << "\n"
     << "# Camera specific definitions.\n"

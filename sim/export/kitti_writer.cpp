@@ -32,6 +32,13 @@ std::ofstream OpenOrThrow(const std::string& path) {
 
 std::string KittiCalibText(const StereoRigConfig& rig) {
   const PinholeCamera k = rig.Camera();
+  if (k.HasDistortion()) {
+    // KITTI's calib.txt describes ideal rectified cameras; distorted images would not match it.
+    throw std::invalid_argument("KITTI layout: the rig has lens distortion (k1 k2 p1 p2 = " +
+                                std::to_string(k.k1) + " " + std::to_string(k.k2) + " " +
+                                std::to_string(k.p1) + " " + std::to_string(k.p2) +
+                                "); calib.txt can only describe undistorted rectified images");
+  }
   Eigen::Matrix3d K;
   K << k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1;
   Eigen::Matrix<double, 3, 4> P0, P1;

@@ -15,11 +15,13 @@
 namespace regolith::sim {
 
 /// The calib.txt text: P0 = K [I | 0], P1 = K [I | (-b, 0, 0)], P2 = P0, P3 = P1, Tr = T_cam0_body.
+/// Throws std::invalid_argument if the rig has lens distortion (KITTI has no distortion model).
 std::string KittiCalibText(const StereoRigConfig& rig);
 
 class KittiWriter {
  public:
-  /// Creates `dir` (image_0, image_1) and writes calib.txt; throws naming the path on failure.
+  /// Creates `dir` (image_0, image_1) and writes calib.txt; throws naming the path on failure,
+  /// and for a rig with lens distortion (see KittiCalibText).
   KittiWriter(const std::string& dir, const StereoRigConfig& rig);
   void AddStereoFrame(int64_t t_ns, const cv::Mat& left, const cv::Mat& right,
                       const Eigen::Isometry3d& T_world_left);

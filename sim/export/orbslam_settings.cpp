@@ -20,7 +20,8 @@ std::string OpenCvMatrix(const std::string& name, const Eigen::Isometry3d& T) {
 std::string OrbSlam3SettingsText(const StereoRigConfig& rig, double camera_rate_hz, const ImuConfig& imu) {
   const PinholeCamera k = rig.Camera();
   std::ostringstream s;
-  s << "%YAML:1.0\n# ORB-SLAM3 settings for a regolith simulated dataset (rectified stereo + IMU).\n"
+  s << "%YAML:1.0\n# ORB-SLAM3 settings for a regolith simulated dataset ("
+    << (k.HasDistortion() ? "stereo with radial-tangential distortion" : "rectified stereo") << " + IMU).\n"
     << "File.version: \"1.0\"\nCamera.type: \"PinHole\"\n";
   for (const char* cam : {"Camera1", "Camera2"}) {
     s << cam << ".fx: " << FormatExact(k.fx) << "\n" << cam << ".fy: " << FormatExact(k.fy) << "\n"

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "scenarios/scenario_yaml.h"
@@ -62,6 +63,24 @@ TEST(SimulateDataset, SecondRunIntoTheSameFolderReplacesTheFirst) {
   EXPECT_EQ(CountLines(fs::path(dir) / "kitti/times.txt"), 2);
   EXPECT_EQ(CountLines(fs::path(dir) / "timestamps.txt"), 2);
   EXPECT_TRUE(fs::exists(dir + "/notes.txt")) << "files that simulate did not write must stay";
+  fs::remove_all(dir);
+}
+
+TEST(SimulateDataset, DistortedRigSkipsKittiWithANotice) {
+  Scenario s = ParseScenarioText(kTiny, "tiny.yaml");
+  s.rig.k1 = -0.05;  // KITTI's calib.txt cannot describe it
+  const std::string dir = TempDir("distorted");
+  SimulateOptions options;
+  options.compute_overlap = false;
+  options.write_depth = false;
+  options.max_frames = 1;
+  const SimulateResult r = SimulateToDataset(s, dir, options);
+  EXPECT_FALSE(fs::exists(dir + "/kitti")) << "ideal P0/P1 next to distorted images would be wrong";
+  ASSERT_EQ(r.notices.size(), 1u);
+  EXPECT_NE(r.notices[0].find("distortion"), std::string::npos) << r.notices[0];
+  std::ifstream cam0(dir + "/mav0/cam0/sensor.yaml");
+  const std::string text((std::istreambuf_iterator<char>(cam0)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("(rectified)"), std::string::npos) << text;
   fs::remove_all(dir);
 }
 

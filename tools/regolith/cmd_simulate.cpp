@@ -29,6 +29,7 @@ void PrintSummary(const scenarios::Scenario& s, const std::string& out,
   std::printf("simulated %s%s: %d stereo frames, %d IMU samples, %.1f s of sequence -> %s\n",
               s.name.c_str(), s.quick ? " (quick)" : "", r.frames, r.imu_samples,
               r.sequence_duration_s, out.c_str());
+  for (const std::string& notice : r.notices) std::printf("  note: %s\n", notice.c_str());
   std::printf("  frame_overlap.csv: %d pairs above %.2f, more than %.0f s apart\n", r.overlap_pairs,
               options.overlap.min_overlap, options.overlap.min_separation_s);
   std::printf("  timings [s]: terrain %.2f (%.0f%%), scene %.2f (%.0f%%), motion %.2f (%.0f%%), "

@@ -143,6 +143,15 @@ TEST(EurocRoundTrip, SensorYamlHasEveryEurocFieldForOpenCvReaders) {
   }
 }
 
+TEST(EurocRoundTrip, DistortedCameraIsNotCalledRectified) {
+  StereoRigConfig rig = SmallRig();
+  EXPECT_NE(CameraSensorYaml(rig, 0, 10.0).find("(rectified)"), std::string::npos);
+  rig.k1 = -0.05;
+  const std::string text = CameraSensorYaml(rig, 0, 10.0);
+  EXPECT_EQ(text.find("(rectified)"), std::string::npos) << text;
+  EXPECT_NE(text.find("distortion_coefficients: [-0.05, 0, 0, 0]"), std::string::npos) << text;
+}
+
 TEST(OrbSlam3Settings, OpenCvReadsTheRigAndImu) {
   const StereoRigConfig rig = SmallRig();
   const ImuConfig imu;

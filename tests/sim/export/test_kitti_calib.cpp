@@ -79,5 +79,14 @@ TEST(KittiCalib, ProjectionMatricesReprojectAKnownPoint) {
   EXPECT_DOUBLE_EQ(t1, 0.1);
 }
 
+TEST(KittiCalib, DistortedRigIsRefusedNotWrittenAsIdealCameras) {
+  StereoRigConfig rig;
+  rig.k1 = -0.1;  // calib.txt has no distortion model: ideal P0/P1 would silently be wrong
+  EXPECT_THROW(KittiCalibText(rig), std::invalid_argument);
+  rig.k1 = 0.0;
+  rig.p2 = 1e-4;
+  EXPECT_THROW(KittiCalibText(rig), std::invalid_argument) << "tangential terms count too";
+}
+
 }  // namespace
 }  // namespace regolith::sim
