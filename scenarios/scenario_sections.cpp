@@ -226,8 +226,12 @@ sim::PathConfig ParsePath(MapReader m) {
   m.Get("speed_mps", &c.speed_mps, Bound::Positive());
   m.Get("max_accel_mps2", &c.max_accel_mps2, Bound::Positive());
   m.GetDeg("max_yaw_rate_dps", &c.max_yaw_rate_rps, Bound::Positive());
+  m.GetDeg("max_yaw_accel_dps2", &c.max_yaw_accel_rps2, Bound::Positive());
+  m.Get("corner_radius_m", &c.corner_radius_m, Bound::NonNegative());
   m.Get("wheelbase_m", &c.wheelbase_m, Bound::Positive());
+  m.Get("track_m", &c.track_m, Bound::Positive());
   m.Get("body_height_m", &c.body_height_m, Bound::NonNegative());
+  m.Get("smoothing_m", &c.smoothing_m, Bound::Positive());
   const YAML::Node segments = m.Raw("segments");
   if (!segments.IsDefined() || !segments.IsSequence() || segments.size() == 0) {
     m.Fail("segments", "must be a non-empty list of path segments");

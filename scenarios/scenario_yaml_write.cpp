@@ -167,8 +167,11 @@ void EmitPathLighting(YAML::Emitter& out, const Scenario& s) {
   Vec(out, p.start.data(), 2);
   out << YAML::Key << "start_heading_deg" << YAML::Value << Deg(p.start_heading_rad);
   out << YAML::Key << "max_yaw_rate_dps" << YAML::Value << Deg(p.max_yaw_rate_rps);
+  out << YAML::Key << "max_yaw_accel_dps2" << YAML::Value << Deg(p.max_yaw_accel_rps2);
   for (auto [k, v] : {std::pair{"speed_mps", p.speed_mps}, {"max_accel_mps2", p.max_accel_mps2},
-                      {"wheelbase_m", p.wheelbase_m}, {"body_height_m", p.body_height_m}}) {
+                      {"corner_radius_m", p.corner_radius_m}, {"wheelbase_m", p.wheelbase_m},
+                      {"track_m", p.track_m}, {"body_height_m", p.body_height_m},
+                      {"smoothing_m", p.smoothing_m}}) {
     out << YAML::Key << k << YAML::Value << Num(v);
   }
   out << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
@@ -181,7 +184,9 @@ void EmitPathLighting(YAML::Emitter& out, const Scenario& s) {
     out << YAML::Key << "sun_azimuth_deg" << YAML::Value << Deg(l.sun_azimuth_rad);
     out << YAML::Key << "sun_elevation_deg" << YAML::Value << Deg(l.sun_elevation_rad);
     out << YAML::Key << "sun_angular_radius_deg" << YAML::Value << Deg(l.sun_angular_radius_rad);
-    out << YAML::Key << "sky_ambient" << YAML::Value << Num(l.sky_ambient) << YAML::EndMap;
+    // The value in effect: a negative sky_ambient means "the terrain preset's" (renderer.h).
+    const double sky = l.sky_ambient >= 0.0 ? l.sky_ambient : s.terrain.sky_ambient;
+    out << YAML::Key << "sky_ambient" << YAML::Value << Num(sky) << YAML::EndMap;
   }
   out << YAML::EndSeq;
 }

@@ -134,6 +134,25 @@ TEST(ScenarioYaml, WriterRoundTripsEveryValue) {
   ASSERT_EQ(b.lighting.size(), 2u);
   EXPECT_NEAR(b.lighting[1].lighting.sun_azimuth_rad, a.lighting[1].lighting.sun_azimuth_rad, 1e-15);
   EXPECT_EQ(b.slam["submap"]["max_path_m"].as<double>(), 7.0);
+  // Every PathConfig field is in the file, with degrees at the edge for the yaw limits.
+  const Scenario c = ParseScenarioText(
+      Replace(kValid, "  speed_mps: 0.2\n",
+              "  speed_mps: 0.2\n  max_yaw_accel_dps2: 30\n  corner_radius_m: 0.7\n"
+              "  track_m: 0.45\n  smoothing_m: 0.08\n"),
+      "path.yaml");
+  EXPECT_NEAR(c.path.max_yaw_accel_rps2, 30.0 * M_PI / 180.0, 1e-15);
+  const Scenario d = ParseScenarioText(ScenarioToYaml(c), "written_path.yaml");
+  EXPECT_NEAR(d.path.max_yaw_accel_rps2, c.path.max_yaw_accel_rps2, 1e-15) << ScenarioToYaml(c);
+  EXPECT_EQ(d.path.corner_radius_m, 0.7);
+  EXPECT_EQ(d.path.track_m, 0.45);
+  EXPECT_EQ(d.path.smoothing_m, 0.08);
+  EXPECT_NEAR(d.path.max_yaw_rate_rps, c.path.max_yaw_rate_rps, 1e-15);
+  EXPECT_EQ(d.path.wheelbase_m, c.path.wheelbase_m);
+  EXPECT_EQ(d.path.body_height_m, c.path.body_height_m);
+  // The sky in effect, not the "take the preset's" marker.
+  ASSERT_LT(a.lighting[0].lighting.sky_ambient, 0.0) << "default: the preset's";
+  EXPECT_EQ(b.lighting[0].lighting.sky_ambient, a.terrain.sky_ambient);
+  EXPECT_EQ(ScenarioToYaml(a).find("sky_ambient: -1"), std::string::npos) << ScenarioToYaml(a);
   auto body = [](const std::string& yaml) { return yaml.substr(yaml.find('\n')); };  // drop the source comment
   EXPECT_EQ(body(ScenarioToYaml(b)), body(ScenarioToYaml(ParseScenarioText(ScenarioToYaml(b), "again.yaml"))))
       << "the written form is a fixed point";
