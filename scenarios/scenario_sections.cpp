@@ -1,43 +1,76 @@
 // Section parsers: YAML (degrees, friendly names) -> config structs (SI, radians).
 #include "scenarios/scenario_sections.h"
 
+#include <cmath>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace regolith::scenarios::detail {
 namespace {
 
 using Kind = sim::PathSegment::Kind;
 
+/// Shortest round-trip text of a number, for messages.
+std::string Num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+/// Reads a sweep angle that must be non-zero (arc, turn in place; PathConfig::IsValid).
+void GetNonZeroDeg(MapReader& m, const std::string& key, double* out_rad) {
+  m.GetDeg(key, out_rad, Bound::Closed(-3600.0, 3600.0));
+  if (!m.Has(key)) m.FailHere("missing key '" + key + "'");
+  if (*out_rad == 0.0) m.Fail(key, "0 must be non-zero");
+}
+
+/// (lo, hi), open at both ends.
+Bound Open(double lo, double hi) { return {lo, hi, true, true}; }
+// The bounds below mirror TerrainConfig / StereoRigConfig / RenderConfig::IsValid, so that an
+// out-of-range value fails here, naming its own line, rather than later at the file's first line.
+
 void ParseCraters(MapReader m, terrain::CraterConfig* c) {
   m.Get("enabled", &c->enabled);
-  m.Get("sfd_c", &c->sfd_c, Bound::NonNegative());
+  m.Get("sfd_c", &c->sfd_c, Bound::Positive());
   m.Get("sfd_b", &c->sfd_b, Bound::Positive());
   m.Get("min_diameter_m", &c->min_diameter_m, Bound::Positive());
   m.Get("max_diameter_m", &c->max_diameter_m, Bound::Positive());
-  m.Get("depth_ratio", &c->depth_ratio, Bound::Closed(0.0, 1.0));
-  m.Get("rim_ratio", &c->rim_ratio, Bound::Closed(0.0, 1.0));
+  m.Get("depth_ratio", &c->depth_ratio, Open(0.0, 0.5));
+  m.Get("rim_ratio", &c->rim_ratio, Bound{0.0, 0.5, false, true});
   m.Get("freshness_min", &c->freshness_min, Bound{0.0, 1.0, true, false});
   m.Finish();
+  if (m.Has("rim_ratio") && !(c->rim_ratio < c->depth_ratio)) {
+    m.Fail("rim_ratio", Num(c->rim_ratio) + " must be < depth_ratio (" + Num(c->depth_ratio) + ")");
+  }
+  if (m.Has("max_diameter_m") && !(c->max_diameter_m > c->min_diameter_m)) {
+    m.Fail("max_diameter_m", Num(c->max_diameter_m) + " must be > min_diameter_m (" +
+                                 Num(c->min_diameter_m) + ")");
+  }
 }
 
 void ParseRocks(MapReader m, terrain::RockConfig* r) {
   m.Get("enabled", &r->enabled);
-  m.Get("k", &r->k, Bound::Closed(0.0, 1.0));
+  m.Get("k", &r->k, Open(0.0, 1.0));
   m.Get("lunar_q", &r->lunar_q);
   m.Get("min_diameter_m", &r->min_diameter_m, Bound::Positive());
   m.Get("max_diameter_m", &r->max_diameter_m, Bound::Positive());
   m.Get("prototypes", &r->prototypes, Bound{1, 1000});
-  m.Get("burial", &r->burial, Bound::Closed(0.0, 1.0));
+  m.Get("burial", &r->burial, Bound{0.0, 1.0, false, true});
   m.Get("flattening", &r->flattening, Bound::Positive());
-  m.Get("albedo_mean", &r->albedo_mean, Bound::Closed(0.0, 1.0));
+  m.Get("albedo_mean", &r->albedo_mean, Bound{0.0, 1.0, true, false});
   m.Get("albedo_spread", &r->albedo_spread, Bound::NonNegative());
-  m.Get("subdivisions", &r->subdivisions, Bound{0, 6});
+  m.Get("subdivisions", &r->subdivisions, Bound{0, 4});
   m.GetDeg("max_tilt_deg", &r->max_tilt_rad, Bound::Closed(0.0, 90.0));
   m.Finish();
+  if (m.Has("max_diameter_m") && !(r->max_diameter_m > r->min_diameter_m)) {
+    m.Fail("max_diameter_m", Num(r->max_diameter_m) + " must be > min_diameter_m (" +
+                                 Num(r->min_diameter_m) + ")");
+  }
 }
 
 void ParseAlbedo(MapReader m, terrain::AlbedoConfig* a) {
-  m.Get("mean", &a->mean, Bound::Closed(0.0, 1.0));
+  m.Get("mean", &a->mean, Bound{0.0, 1.0, true, false});
   m.Get("large_scale_m", &a->large_scale_m, Bound::Positive());
   m.Get("large_contrast", &a->large_contrast, Bound::NonNegative());
   m.Get("octaves", &a->octaves, Bound{1, 16});
@@ -63,7 +96,7 @@ void ParseSegmentBody(MapReader m, Kind kind, int index, sim::PathSegment* s) {
     case Kind::kLine: s->to = RequireVector2(m, "to"); break;
     case Kind::kArc:  // a tangent arc from the current pose: radius and sweep (+ = left)
       m.Get("radius_m", &s->radius_m, Bound::Positive());
-      m.GetDeg("angle_deg", &s->angle_rad, Bound::Closed(-3600.0, 3600.0));
+      GetNonZeroDeg(m, "angle_deg", &s->angle_rad);
       break;
     case Kind::kCircle: case Kind::kFigureEight: {
       s->center = RequireVector2(m, "center");
@@ -74,7 +107,7 @@ void ParseSegmentBody(MapReader m, Kind kind, int index, sim::PathSegment* s) {
       s->clockwise = turn == "cw";
       break;
     }
-    case Kind::kTurnInPlace: m.GetDeg("angle_deg", &s->angle_rad, Bound::Closed(-3600.0, 3600.0)); break;
+    case Kind::kTurnInPlace: GetNonZeroDeg(m, "angle_deg", &s->angle_rad); break;
     case Kind::kStop: m.Get("duration_s", &s->duration_s, Bound::Positive()); break;
     case Kind::kRevisit:
       m.Get("segment", &s->revisit_segment, Bound{0.0, index - 1.0});
@@ -155,7 +188,7 @@ terrain::TerrainConfig ParseTerrain(MapReader m, uint64_t scenario_seed) {
   m.Get("resolution_m", &c.resolution_m, Bound::Positive());
   m.Get("relief_m", &c.relief_m, Bound::NonNegative());
   m.Get("relief_wavelength_m", &c.relief_wavelength_m, Bound::Positive());
-  m.Get("roughness", &c.roughness, Bound::Closed(0.0, 1.0));
+  m.Get("roughness", &c.roughness, Open(0.0, 1.0));
   m.Get("sky_ambient", &c.sky_ambient, Bound::NonNegative());
   m.Get("wall_height_m", &c.wall_height_m, Bound::NonNegative());
   ParseCraters(m.Child("craters"), &c.craters);
@@ -167,16 +200,17 @@ terrain::TerrainConfig ParseTerrain(MapReader m, uint64_t scenario_seed) {
 }
 
 void ParseRig(MapReader m, sim::StereoRigConfig* rig, double* rate_hz) {
-  m.Get("width", &rig->width, Bound{1, 16384});
-  m.Get("height", &rig->height, Bound{1, 16384});
+  m.Get("width", &rig->width, Bound{8, 16384});
+  m.Get("height", &rig->height, Bound{8, 16384});
   m.Get("fx", &rig->fx, Bound::Positive());
   m.Get("baseline_m", &rig->baseline_m, Bound::Positive());
   m.Get("mast_m", &rig->mast_m, Bound::NonNegative());
-  m.GetDeg("tilt_deg", &rig->tilt_rad, Bound::Closed(-90.0, 90.0));
-  m.Get("k1", &rig->k1);
-  m.Get("k2", &rig->k2);
-  m.Get("p1", &rig->p1);
-  m.Get("p2", &rig->p2);
+  constexpr double kMaxTiltDeg = 1.5 * 180.0 / M_PI;  // |tilt| < 1.5 rad
+  m.GetDeg("tilt_deg", &rig->tilt_rad, Open(-kMaxTiltDeg, kMaxTiltDeg));
+  m.Get("k1", &rig->k1, Open(-1.0, 1.0));
+  m.Get("k2", &rig->k2, Open(-1.0, 1.0));
+  m.Get("p1", &rig->p1, Open(-0.1, 0.1));
+  m.Get("p2", &rig->p2, Open(-0.1, 0.1));
   m.Get("rate_hz", rate_hz, Bound::Positive());
   m.Finish();
 }
@@ -191,7 +225,9 @@ sim::RenderConfig ParseRender(MapReader m, uint64_t seed) {
   } catch (const std::exception&) {
     m.Fail("brdf", "'" + brdf + "' must be one of lambert, oren_nayar, lommel_seeliger, hapke");
   }
-  m.Get("spp", &c.samples_per_pixel, Bound{1, 256});
+  m.Get("spp", &c.samples_per_pixel, Bound{1, 64});
+  const int side = static_cast<int>(std::lround(std::sqrt(c.samples_per_pixel)));
+  if (side * side != c.samples_per_pixel) m.Fail("spp", std::to_string(c.samples_per_pixel) + " must be a square: 1, 4, 9, ... 64");
   MapReader s = m.Child("sensor");
   s.Get("auto_exposure", &c.sensor.auto_exposure);
   s.Get("exposure", &c.sensor.exposure, Bound::Positive());

@@ -118,6 +118,23 @@ TEST(ScenarioYaml, QuickOverridesMergeAndSweepsSubstitute) {
   EXPECT_NEAR(quick.lighting[1].lighting.sun_azimuth_rad, M_PI / 4, 1e-12);
 }
 
+TEST(ScenarioYaml, BoundsMatchIsValidSoErrorsNameTheirLine) {
+  // rocks.k = 1 passed a [0, 1] parser bound and then failed TerrainConfig::IsValid at line 1.
+  EXPECT_EQ(ErrorOf(Replace(kValid, "resolution_m: 0.05}", "resolution_m: 0.05, rocks: {k: 1}}")),
+            "broken.yaml:3: terrain.rocks.k: 1 must be in (0, 1)");
+  EXPECT_EQ(ErrorOf(Replace(kValid, "resolution_m: 0.05}", "resolution_m: 0.05}\nrig: {width: 4}")),
+            "broken.yaml:4: rig.width: 4 must be in [8, 16384]");
+  EXPECT_NE(ErrorOf(Replace(kValid, "resolution_m: 0.05}", "resolution_m: 0.05, craters: {depth_ratio: 0.6}}"))
+                .find("broken.yaml:3: terrain.craters.depth_ratio: 0.6 must be in (0, 0.5)"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kValid, "resolution_m: 0.05}", "resolution_m: 0.05, rocks: {subdivisions: 5}}"))
+                .find("broken.yaml:3: terrain.rocks.subdivisions: 5 must be in [0, 4]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kValid, "line: {to: [2, 0]}", "turn_in_place: {angle_deg: 0}"))
+                .find("broken.yaml:7: path.segments[0].turn_in_place.angle_deg: 0 must be non-zero"),
+            std::string::npos);
+}
+
 TEST(ScenarioYaml, WriterRoundTripsEveryValue) {
   const Scenario a = ParseScenarioText(std::string(kValid) + "slam: {submap: {max_path_m: 7}}\n", "valid.yaml");
   const Scenario b = ParseScenarioText(ScenarioToYaml(a), "written.yaml");
