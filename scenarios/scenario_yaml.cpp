@@ -114,7 +114,12 @@ Scenario ParseVariant(const std::string& text, const std::string& file, const Lo
   YAML::Node root = LoadYaml(text, file);
   if (!root.IsMap()) MapReader(root, file, "", 1).FailHere("a scenario file must be a map of keys");
   const YAML::Node quick = root["quick"];
-  if (options.quick && quick.IsDefined()) {
+  if (options.quick && !quick.IsDefined()) {
+    // Running the full scenario while reporting "(quick)" would silently mislabel the run.
+    throw ScenarioError(file + ": the quick form was asked for (--quick) but the file has no "
+                        "'quick:' block");
+  }
+  if (options.quick) {
     MapReader check(quick, file, "quick", LineOf(root, 1));
     if (check.Has("name") || check.Has("quick")) check.FailHere("may not override name or quick");
     MergeInto(root, quick);
@@ -149,7 +154,10 @@ Scenario ParseVariant(const std::string& text, const std::string& file, const Lo
 Scenario ParseScenarioText(const std::string& text, const std::string& file,
                            const LoadOptions& options) {
   // Check every form the file can take, so a broken quick form or sweep value fails now.
+  const YAML::Node root = LoadYaml(text, file);
+  const bool has_quick = root.IsMap() && root["quick"].IsDefined();
   for (bool quick : {false, true}) {
+    if (quick && !has_quick) continue;
     LoadOptions probe{quick, 0};
     const Scenario s = ParseVariant(text, file, probe);
     for (int i = 1; i < SweepVariantCount(s); ++i) ParseVariant(text, file, {quick, i});

@@ -10,7 +10,8 @@
 namespace regolith::scenarios {
 
 struct LoadOptions {
-  bool quick = false;     ///< apply the file's `quick:` overrides (the short CI form)
+  bool quick = false;     ///< apply the file's `quick:` overrides (the short CI form); an error
+                          ///< if the file has no `quick:` block
   int sweep_index = -1;   ///< apply sweep value #i; -1 = the first value if the file has a sweep
 };
 

@@ -118,6 +118,17 @@ TEST(ScenarioYaml, QuickOverridesMergeAndSweepsSubstitute) {
   EXPECT_NEAR(quick.lighting[1].lighting.sun_azimuth_rad, M_PI / 4, 1e-12);
 }
 
+TEST(ScenarioYaml, QuickWithoutAQuickBlockIsAnErrorNamingTheFile) {
+  try {
+    ParseScenarioText(kValid, "noquick.yaml", {/*quick=*/true, -1});
+    FAIL() << "the full scenario must not run under the quick label";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("noquick.yaml: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no 'quick:' block"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(ParseScenarioText(kValid, "noquick.yaml")) << "the full form still loads";
+}
+
 TEST(ScenarioYaml, BoundsMatchIsValidSoErrorsNameTheirLine) {
   // rocks.k = 1 passed a [0, 1] parser bound and then failed TerrainConfig::IsValid at line 1.
   EXPECT_EQ(ErrorOf(Replace(kValid, "resolution_m: 0.05}", "resolution_m: 0.05, rocks: {k: 1}}")),
