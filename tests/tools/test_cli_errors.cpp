@@ -2,6 +2,7 @@
 // never a crash or a hang.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -41,10 +42,15 @@ void ExpectOneLineError(const std::string& args, const std::string& must_mention
       << args << ": the error must mention '" << must_mention << "', got: " << r.stderr_text;
 }
 
-TEST(CliErrors, UnknownPreset) { ExpectOneLineError("terrain --preset moon --seed 1 --out /tmp/regolith_cli_t", "moon"); }
+/// A /tmp output folder private to this test process (parallel runs must not share it).
+std::string TmpOut(const std::string& name) {
+  return "/tmp/regolith_cli_" + name + "_" + std::to_string(::getpid());
+}
+
+TEST(CliErrors, UnknownPreset) { ExpectOneLineError("terrain --preset moon --seed 1 --out " + TmpOut("t"), "moon"); }
 
 TEST(CliErrors, NegativeSize) {
-  ExpectOneLineError("terrain --preset etna --seed 1 --size -3 --out /tmp/regolith_cli_t", "size");
+  ExpectOneLineError("terrain --preset etna --seed 1 --size -3 --out " + TmpOut("t"), "size");
 }
 
 TEST(CliErrors, UnwritableOutputFolder) {
@@ -53,20 +59,20 @@ TEST(CliErrors, UnwritableOutputFolder) {
 
 TEST(CliErrors, SunBelowTheHorizon) {
   ExpectOneLineError("render --preset etna --seed 1 --size 4 --x 0 --y 0 --yaw 0 --sun-azimuth 90 "
-                     "--sun-elevation -5 --out /tmp/regolith_cli_r",
+                     "--sun-elevation -5 --out " + TmpOut("r"),
                      "horizon");
 }
 
 TEST(CliErrors, MissingScenarioFile) {
-  ExpectOneLineError("simulate /nonexistent/etna.yaml --out /tmp/regolith_cli_s", "/nonexistent/etna.yaml");
+  ExpectOneLineError("simulate /nonexistent/etna.yaml --out " + TmpOut("s"), "/nonexistent/etna.yaml");
 }
 
 TEST(CliErrors, MissingDataset) {
-  ExpectOneLineError("slam /nonexistent/dataset --out /tmp/regolith_cli_slam", "/nonexistent/dataset");
+  ExpectOneLineError("slam /nonexistent/dataset --out " + TmpOut("slam"), "/nonexistent/dataset");
 }
 
 TEST(CliErrors, UnknownMatchingStrategy) {
-  ExpectOneLineError("slam /tmp --matching magic --out /tmp/regolith_cli_slam", "magic");
+  ExpectOneLineError("slam /tmp --matching magic --out " + TmpOut("slam"), "magic");
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // EuRoC write (sim/export) -> read (slam/io) is lossless; the sensor files carry every EuRoC
 // field and are readable by OpenCV's FileStorage (as RTAB-Map/ORB-SLAM-style readers use).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <opencv2/core.hpp>
 #include <filesystem>
@@ -17,7 +18,9 @@ namespace regolith::sim {
 namespace {
 
 std::string TempDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("regolith_test_" + name);
+  // The pid keeps parallel runs of the suite (ctest -j, two build trees) out of each other's way.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("regolith_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir.string();
 }

@@ -1,6 +1,7 @@
 // KITTI calib.txt projection matrices reproject a known point like the rig's own cameras, and
 // poses.txt holds the left camera in the first left camera's frame.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -29,7 +30,8 @@ std::map<std::string, Matrix34> ReadCalib(const std::string& path) {
 }
 
 TEST(KittiCalib, ProjectionMatricesReprojectAKnownPoint) {
-  const auto dir = (std::filesystem::temp_directory_path() / "regolith_test_kitti").string();
+  const auto dir = (std::filesystem::temp_directory_path() /
+                    ("regolith_test_kitti_" + std::to_string(::getpid()))).string();
   std::filesystem::remove_all(dir);
   StereoRigConfig rig;
   rig.width = 32;
@@ -77,6 +79,7 @@ TEST(KittiCalib, ProjectionMatricesReprojectAKnownPoint) {
   times >> t0 >> t1;
   EXPECT_DOUBLE_EQ(t0, 0.0);
   EXPECT_DOUBLE_EQ(t1, 0.1);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(KittiCalib, DistortedRigIsRefusedNotWrittenAsIdealCameras) {
