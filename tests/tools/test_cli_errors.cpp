@@ -67,6 +67,11 @@ TEST(CliErrors, MissingScenarioFile) {
   ExpectOneLineError("simulate /nonexistent/etna.yaml --out " + TmpOut("s"), "/nonexistent/etna.yaml");
 }
 
+TEST(CliErrors, QuickOnAFileWithoutAQuickForm) {
+  const std::string file = std::string(REGOLITH_SOURCE_DIR) + "/tests/scenarios/data/two_sites.yaml";
+  ExpectOneLineError("simulate " + file + " --quick --max-frames 1 --out " + TmpOut("s"), file);
+}
+
 TEST(CliErrors, MissingDataset) {
   ExpectOneLineError("slam /nonexistent/dataset --out " + TmpOut("slam"), "/nonexistent/dataset");
 }
