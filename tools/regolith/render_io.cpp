@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <stdexcept>
 
+#include "sim/motion/trajectory.h"
 #include "sim/render/exr_io.h"
 
 namespace regolith::tools {
@@ -16,7 +17,10 @@ namespace regolith::tools {
 Eigen::Isometry3d BodyOnGround(const terrain::Terrain& terrain, double x, double y, double yaw_rad) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(x, y, terrain.GroundHeight(x, y));
+  // The body origin stands body_height_m above the ground, as in `regolith simulate` (the
+  // trajectory's default), so that the same (x, y, yaw) gives the same camera height in both.
+  const double body_height_m = sim::PathConfig{}.body_height_m;
+  T.translation() = Eigen::Vector3d(x, y, terrain.GroundHeight(x, y) + body_height_m);
   return T;
 }
 

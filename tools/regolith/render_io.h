@@ -11,7 +11,8 @@
 namespace regolith::tools {
 
 /// Body pose standing on the heightfield at world (x, y), level, facing yaw (counter-clockwise
-/// from east, the world x axis) [rad]; the rig's mast lifts the cameras above it.
+/// from east, the world x axis) [rad]: the origin sim::PathConfig{}.body_height_m (0.3 m) above
+/// the ground, as `regolith simulate` places it; the rig's mast lifts the cameras above that.
 Eigen::Isometry3d BodyOnGround(const terrain::Terrain& terrain, double x, double y, double yaw_rad);
 
 /// Creates the folder and proves it is writable (throws naming the folder otherwise).
