@@ -72,6 +72,13 @@ TEST(CliErrors, QuickOnAFileWithoutAQuickForm) {
   ExpectOneLineError("simulate " + file + " --quick --max-frames 1 --out " + TmpOut("s"), file);
 }
 
+TEST(CliErrors, SimulateIntoAnUnwritableFolderFailsBeforeTheTerrain) {
+  const std::string file = std::string(REGOLITH_SOURCE_DIR) + "/scenarios/lab.yaml";
+  // The folder check (PrepareWritableFolder) names it before any terrain is generated.
+  ExpectOneLineError("simulate " + file + " --quick --out /proc/regolith_sim",
+                     "cannot create output folder /proc/regolith_sim");
+}
+
 TEST(CliErrors, MissingDataset) {
   ExpectOneLineError("slam /nonexistent/dataset --out " + TmpOut("slam"), "/nonexistent/dataset");
 }

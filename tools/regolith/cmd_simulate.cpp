@@ -7,6 +7,7 @@
 #include "scenarios/scenario_yaml.h"
 #include "scenarios/simulate.h"
 #include "tools/regolith/command.h"
+#include "tools/regolith/render_io.h"
 
 namespace regolith::tools {
 namespace {
@@ -65,6 +66,7 @@ const CommandRegistrar kSimulate{
                       scenarios::SweepVariantCount(s), s.sweep.key.c_str(),
                       s.sweep.values[s.sweep_index]);
         }
+        PrepareWritableFolder(args->out);  // fail now, not after generating the terrain
         scenarios::SimulateOptions options;
         options.max_frames = args->max_frames;
         options.write_kitti = !args->no_kitti;

@@ -9,6 +9,7 @@
 #include "terrain/export.h"
 #include "terrain/terrain.h"
 #include "tools/regolith/command.h"
+#include "tools/regolith/render_io.h"
 
 namespace {
 
@@ -24,21 +25,13 @@ struct TerrainArgs {
   std::string out;
 };
 
-// Creates the folder and proves it is writable, so the error names the folder, not a file in it.
-void PrepareOutputFolder(const std::filesystem::path& out) {
-  std::error_code ec;
-  std::filesystem::create_directories(out, ec);
-  if (ec || !std::filesystem::is_directory(out))
-    throw std::runtime_error("cannot create output folder " + out.string() + (ec ? ": " + ec.message() : ""));
-}
-
 int Run(const TerrainArgs& args) {
   terrain::TerrainConfig config = terrain::MakePresetConfig(terrain::ParsePreset(args.preset), args.seed, args.size_m);
   if (args.resolution_given) config.resolution_m = args.resolution_m;
   std::string why;
   if (!config.IsValid(&why)) throw std::invalid_argument(why);
   const std::filesystem::path out(args.out);
-  PrepareOutputFolder(out);
+  regolith::tools::PrepareWritableFolder(args.out);
   Progress progress("terrain " + args.preset, 5);
   const auto start = std::chrono::steady_clock::now();
   const terrain::Terrain t = terrain::Generate(config);
