@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -65,6 +66,17 @@ TEST(CliErrors, SunBelowTheHorizon) {
 
 TEST(CliErrors, MissingScenarioFile) {
   ExpectOneLineError("simulate /nonexistent/etna.yaml --out " + TmpOut("s"), "/nonexistent/etna.yaml");
+}
+
+TEST(CliErrors, NanPoseIsRejected) {
+  // NaN passes every "> limit" check; it must be caught before the terrain lookup.
+  const std::pair<const char*, const char*> cases[] = {{"--x nan", "--x/--y"}, {"--y nan", "--x/--y"},
+                                                       {"--yaw nan", "--yaw"}, {"--sun-azimuth nan", "azimuth"},
+                                                       {"--sun-elevation nan", "elevation"}};
+  for (const auto& [flag, mention] : cases) {
+    ExpectOneLineError(std::string("render --preset etna --seed 1 --size 4 ") + flag + " --out " + TmpOut("r"),
+                       mention);
+  }
 }
 
 TEST(CliErrors, QuickOnAFileWithoutAQuickForm) {

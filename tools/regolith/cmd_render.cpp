@@ -45,7 +45,9 @@ int Run(const RenderArgs& a) {
   if (!config.IsValid(&why)) throw std::invalid_argument(why);
   terrain::TerrainConfig tc = terrain::MakePresetConfig(terrain::ParsePreset(a.preset), a.seed, a.size_m);
   if (!tc.IsValid(&why)) throw std::invalid_argument(why);
-  if (std::abs(a.x) > 0.5 * a.size_m || std::abs(a.y) > 0.5 * a.size_m)
+  // Written as !(... <= ...) so that NaN fails too (every comparison with NaN is false).
+  if (!std::isfinite(a.yaw_deg)) throw std::invalid_argument("--yaw must be finite, got " + std::to_string(a.yaw_deg));
+  if (!(std::abs(a.x) <= 0.5 * a.size_m) || !(std::abs(a.y) <= 0.5 * a.size_m))
     throw std::invalid_argument("--x/--y (" + std::to_string(a.x) + ", " + std::to_string(a.y) +
                                 ") lies outside the " + std::to_string(a.size_m) + " m terrain");
   regolith::tools::PrepareWritableFolder(a.out);
