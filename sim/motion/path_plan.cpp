@@ -11,6 +11,8 @@ namespace {
 
 constexpr double kSamePoint = 1e-6;    // [m]
 constexpr double kSameAngle = 1e-9;    // [rad]
+constexpr double kOnCircle = 1e-3;     // start of a circle this close to it counts as on it [m]
+constexpr double kOnCircleRelative = 1e-4;  // ... or this fraction of the radius, if larger [-]
 constexpr double kMaxBlendAngle = 170.0 * M_PI / 180.0;  // sharper corners are turned in place
 constexpr double kMinBlendRatio = 0.2;  // fillets tighter than this × corner radius: turn instead
 
@@ -205,14 +207,17 @@ class Expander {
   void Circle(const PathSegment& seg, int i, const std::string& where) {
     const Eigen::Vector2d to_center = seg.center - position_;
     const double d = to_center.norm(), r = seg.radius_m, left = seg.clockwise ? -1.0 : 1.0;
-    if (d < r - kSamePoint) {
+    // "On the circle" within 1 mm (or 1e-4 r): start points typed in a YAML file or reached by a
+    // spline-fitted earlier segment are not exact to a micrometre.
+    const double on_circle = std::max(kOnCircle, kOnCircleRelative * r);
+    if (d < r - on_circle) {
       std::ostringstream msg;
       msg << where << ": the rover at " << Point(position_) << " is inside the circle (distance " << d
           << " m < radius_m " << r << ")";
       throw std::invalid_argument(msg.str());
     }
     double heading;
-    if (d <= r + kSamePoint) {  // on the circle: tangent, centre on the turning side
+    if (d <= r + on_circle) {  // on the circle: tangent, centre on the turning side
       heading = std::atan2(to_center.y(), to_center.x()) - left * 0.5 * M_PI;
     } else {                    // tangent approach line from outside
       heading = std::atan2(to_center.y(), to_center.x()) - left * std::asin(r / d);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <memory>
 
 #include "tests/sim/motion/motion_test_util.h"
 
@@ -154,6 +155,20 @@ TEST(Trajectory, HeadingFollowsTheTangentOnCircleAndFigureEight) {
   EXPECT_LT((end.T_world_body.translation().head<2>() - Eigen::Vector2d(2.0, 0.0)).norm(), 1e-9)
       << "the figure-eight ends at its crossing point";
   EXPECT_NEAR(trajectory.DistanceAt(trajectory.duration_ns()), 2 * M_PI * 2.0 + 4 * M_PI * 1.5, 1e-6);
+}
+
+TEST(Trajectory, CircleStartingHalfAMillimetreInsideCountsAsOnIt) {
+  PathConfig config;
+  config.start = {0.0, 0.0};
+  PathSegment circle = Segment(Kind::kCircle);
+  circle.center = {0.0, 0.9995};  // rover 0.5 mm inside the 1 m circle (e.g. a rounded YAML value)
+  circle.radius_m = 1.0;
+  config.segments = {circle};
+  std::unique_ptr<Trajectory> trajectory;
+  ASSERT_NO_THROW(trajectory = std::make_unique<Trajectory>(config, Flat())) << "0.5 mm is on the circle";
+  EXPECT_NEAR(trajectory->DistanceAt(trajectory->duration_ns()), 2 * M_PI, 1e-3) << "one loop, no approach";
+  config.segments[0].center = {0.0, 0.99};  // 1 cm inside: a real error
+  EXPECT_THROW(Trajectory(config, Flat()), std::invalid_argument);
 }
 
 TEST(Trajectory, TurnInPlaceRotatesAboutZOnly) {
