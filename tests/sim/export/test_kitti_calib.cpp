@@ -66,6 +66,7 @@ TEST(KittiCalib, ProjectionMatricesReprojectAKnownPoint) {
   const Eigen::Isometry3d T1 = T0 * Eigen::Translation3d(0, 0, 0.5);
   writer.AddStereoFrame(0, image, image, T0);
   writer.AddStereoFrame(100000000, image, image, T1);
+  writer.AddStereoFrame(1234567891, image, image, T1);  // needs 10 digits in times.txt
   std::ifstream poses(dir + "/poses.txt");
   Matrix34 first, second;
   for (int i = 0; i < 12; ++i) poses >> first(i / 4, i % 4);
@@ -75,10 +76,11 @@ TEST(KittiCalib, ProjectionMatricesReprojectAKnownPoint) {
   EXPECT_TRUE(std::filesystem::exists(dir + "/image_0/000001.png"));
   EXPECT_TRUE(std::filesystem::exists(dir + "/image_1/000000.png"));
   std::ifstream times(dir + "/times.txt");
-  double t0 = -1, t1 = -1;
-  times >> t0 >> t1;
+  double t0 = -1, t1 = -1, t2 = -1;
+  times >> t0 >> t1 >> t2;
   EXPECT_DOUBLE_EQ(t0, 0.0);
   EXPECT_DOUBLE_EQ(t1, 0.1);
+  EXPECT_NEAR(t2, 1.234567891, 1e-12) << "the nanosecond stamp survives";
   std::filesystem::remove_all(dir);
 }
 
