@@ -17,6 +17,7 @@ void WriteExrFloat(const std::string& path, const cv::Mat& image, const std::str
   try {
     Imf::Header header(img.cols, img.rows);
     header.compression() = Imf::ZIP_COMPRESSION;
+    header.zipCompressionLevel() = 1;  // lossless either way; level 1 is several times faster
     header.channels().insert(channel, Imf::Channel(Imf::FLOAT));
     Imf::OutputFile file(path.c_str(), header);
     Imf::FrameBuffer fb;
