@@ -1,5 +1,7 @@
 #include "scenarios/simulate.h"
 
+#include <tbb/parallel_invoke.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -74,11 +76,17 @@ struct FrameSinks {
 void WriteFrame(int64_t t_ns, const sim::StereoPair& pair, const FrameSinks& sinks,
                 SimulateTimings* time) {
   auto t0 = Clock::now();
-  const auto pngs = sinks.euroc->AddStereoFrame(t_ns, pair.left.image, pair.right.image);
-  if (sinks.kitti) sinks.kitti->LinkStereoFrame(t_ns, pngs[0], pngs[1], pair.T_world_left);  // no re-encoding
-  if (!sinks.depth_dir.empty()) {
-    sim::WriteDepthExr(sinks.depth_dir + "/" + std::to_string(t_ns) + ".exr", pair.left.depth);
-  }
+  // The images and the depth EXR are independent files: encode them concurrently.
+  tbb::parallel_invoke(
+      [&] {
+        const auto pngs = sinks.euroc->AddStereoFrame(t_ns, pair.left.image, pair.right.image);
+        if (sinks.kitti) sinks.kitti->LinkStereoFrame(t_ns, pngs[0], pngs[1], pair.T_world_left);  // no re-encoding
+      },
+      [&] {
+        if (!sinks.depth_dir.empty()) {
+          sim::WriteDepthExr(sinks.depth_dir + "/" + std::to_string(t_ns) + ".exr", pair.left.depth);
+        }
+      });
   time->write_s += Since(t0);
   if (sinks.overlap) {
     t0 = Clock::now();

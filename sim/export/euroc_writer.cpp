@@ -1,5 +1,7 @@
 #include "sim/export/euroc_writer.h"
 
+#include <tbb/parallel_for.h>
+
 #include <opencv2/imgcodecs.hpp>
 #include <filesystem>
 #include <sstream>
@@ -119,9 +121,10 @@ std::array<std::string, 2> EurocWriter::AddStereoFrame(int64_t t_ns, const cv::M
   const std::string name = std::to_string(t_ns) + ".png";
   const cv::Mat* images[2] = {&left, &right};
   std::array<std::string, 2> paths;
+  for (int cam = 0; cam < 2; ++cam) paths[cam] = mav0_ + "/cam" + std::to_string(cam) + "/data/" + name;
+  // PNG encoding dominates writing: both cameras at once (the CSV rows stay in order below).
+  tbb::parallel_for(0, 2, [&](int cam) { WritePng(paths[cam], *images[cam]); });
   for (int cam = 0; cam < 2; ++cam) {
-    paths[cam] = mav0_ + "/cam" + std::to_string(cam) + "/data/" + name;
-    WritePng(paths[cam], *images[cam]);
     cam_csv_[cam] << t_ns << ',' << name << '\n';
     cam_csv_[cam].flush();
     if (!cam_csv_[cam]) throw std::runtime_error(mav0_ + "/cam" + std::to_string(cam) + "/data.csv: write failed");
