@@ -54,7 +54,7 @@ TEST(ScenarioSlamNone, OdometryDriftsFromGroundTruthButStaysWithinItsModel) {
   const Eigen::Isometry3d T_gt = GroundTruthAt(*run.dataset, odometry.back().t_ns);
   const double error_m = (odometry.back().T_world_body.translation() - T_gt.translation()).norm();
   EXPECT_GT(error_m, 1e-6) << "simulated odometry must drift with the default model";
-  EXPECT_LT(error_m, 1.0) << "a ~7 m drive with ~1 cm/√m drift cannot be a metre off";
+  EXPECT_LT(error_m, 1.0) << "a ~3 m drive with ~1 cm/√m drift cannot be a metre off";
 }
 
 // Issue 4: SGM depth on a rendered pair: median depth error below 2 % within 4 m.
