@@ -34,6 +34,11 @@ class LoopMatcher {
  public:
   virtual ~LoopMatcher() = default;
   virtual std::string Modality() const = 0;
+  /// Called once for every submap when it is closed, before any candidate that involves it:
+  /// per-submap features (normals, keypoints, descriptors, BoW vectors) are computed here and
+  /// cached, never per pair. Matchers may share their cache (std::shared_ptr) across instances,
+  /// since `regolith run` feeds several strategies' back ends the same submaps.
+  virtual void OnSubmapClosed(const Submap& submap) { (void)submap; }
   /// `prior` is T_query_match from the current graph estimate with its relative covariance.
   virtual MatchResult Match(const Submap& query, const Submap& match, const UncertainPose& prior) = 0;
 };

@@ -92,6 +92,7 @@ void Pipeline::CloseSubmap(const std::shared_ptr<Submap>& submap) {
                            std::to_string(submaps_.size()));
   }
   submaps_.push_back(submap);
+  for (const auto& matcher : matchers_) matcher->OnSubmapClosed(*submap);
   AddSubmapToGraph(*submap);
   QueueCandidates(*submap);
   ProcessCandidates();
