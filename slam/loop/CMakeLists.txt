@@ -1,1 +1,2 @@
 regolith_module(regolith_slam_loop DEPS regolith_slam_submap regolith_slam_backend)
+add_subdirectory(match3d)

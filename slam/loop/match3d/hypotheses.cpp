@@ -1,0 +1,68 @@
+#include "slam/loop/match3d/hypotheses.h"
+
+#include <pcl/recognition/cg/hough_3d.h>
+#include <pcl/recognition/impl/cg/hough_3d.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace regolith::slam {
+
+std::vector<Hypothesis> GroupCorrespondences(const SubmapFeatures& query, const SubmapFeatures& match,
+                                             const pcl::CorrespondencesPtr& correspondences,
+                                             const Match3dConfig& config) {
+  pcl::Hough3DGrouping<pcl::PointXYZRGB, pcl::PointXYZRGB, pcl::ReferenceFrame, pcl::ReferenceFrame> hough;
+  hough.setInputCloud(match.keypoints);
+  hough.setInputRf(match.lrfs);
+  hough.setSceneCloud(query.keypoints);
+  hough.setSceneRf(query.lrfs);
+  hough.setModelSceneCorrespondences(correspondences);
+  hough.setHoughBinSize(config.hough_bin_m);
+  hough.setHoughThreshold(config.hough_threshold);
+  hough.setUseInterpolation(true);
+  hough.setUseDistanceWeight(false);
+  std::vector<Eigen::Matrix4f, Eigen::aligned_allocator<Eigen::Matrix4f>> transforms;
+  std::vector<pcl::Correspondences> clusters;
+  hough.recognize(transforms, clusters);
+  std::vector<Hypothesis> out;
+  for (size_t i = 0; i < transforms.size() && i < clusters.size(); ++i) {
+    Hypothesis h;
+    const Eigen::Matrix4d M = transforms[i].cast<double>();
+    if (!M.allFinite()) continue;
+    // Re-orthonormalise: the float SVD result is a rotation only to ~1e-7.
+    const Eigen::Quaterniond q(M.topLeftCorner<3, 3>());
+    h.T_query_match.linear() = q.normalized().toRotationMatrix();
+    h.T_query_match.translation() = M.topRightCorner<3, 1>();
+    h.votes = static_cast<int>(clusters[i].size());
+    out.push_back(h);
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Hypothesis& a, const Hypothesis& b) { return a.votes > b.votes; });
+  return out;
+}
+
+void GateByPrior(const UncertainPose& prior, const Match3dConfig& config, std::vector<Hypothesis>* hypotheses) {
+  Matrix6d cov = prior.cov;
+  const double sr = config.hypothesis_sigma_rad, st = config.hypothesis_sigma_m;
+  cov.diagonal() += (Vector6d() << sr * sr, sr * sr, sr * sr, st * st, st * st, st * st).finished();
+  const Eigen::LDLT<Matrix6d> ldlt(0.5 * (cov + cov.transpose()));
+  const double threshold = ChiSquare6Quantile(config.prior_quantile);
+  for (auto& h : *hypotheses) {
+    const Vector6d xi = Ominus(h.T_query_match, prior.T);
+    h.mahalanobis2 = xi.dot(ldlt.solve(xi));
+    h.consistent = std::isfinite(h.mahalanobis2) && h.mahalanobis2 <= threshold;
+  }
+}
+
+// F(x) = P(3, x/2) = 1 − e^{−x/2}·(1 + x/2 + x²/8) for 6 degrees of freedom.
+double ChiSquare6Quantile(double p) {
+  auto cdf = [](double x) { return 1.0 - std::exp(-0.5 * x) * (1.0 + 0.5 * x + x * x / 8.0); };
+  double lo = 0.0, hi = 1.0;
+  while (cdf(hi) < p && hi < 1e6) hi *= 2.0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (cdf(mid) < p ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace regolith::slam

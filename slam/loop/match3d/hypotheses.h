@@ -1,0 +1,32 @@
+#pragma once
+// Transformation hypotheses from pcl::Hough3DGrouping over BOARD frames (paper §IV-A), each
+// checked against the relative-pose prior from the graph: with ξ = Log(T_prior⁻¹·T_hyp) (the
+// right perturbation of se3.h) and Σ = Σ_prior + diag(σ_hyp²) (the hypothesis' own error
+// before ICP), the hypothesis is consistent when ξᵀΣ⁻¹ξ ≤ χ²₆(quantile).
+#include <vector>
+
+#include "slam/common/se3.h"
+#include "slam/loop/match3d/correspondences.h"
+
+namespace regolith::slam {
+
+struct Hypothesis {
+  Eigen::Isometry3d T_query_match = Eigen::Isometry3d::Identity();
+  int votes = 0;              ///< correspondences in the Hough cluster [-]
+  double mahalanobis2 = 0.0;  ///< ξᵀΣ⁻¹ξ against the prior [-]
+  bool consistent = false;    ///< within the χ² gate
+};
+
+/// Hough3DGrouping of the correspondences (model = match submap, scene = query submap), most
+/// voted first.
+std::vector<Hypothesis> GroupCorrespondences(const SubmapFeatures& query, const SubmapFeatures& match,
+                                             const pcl::CorrespondencesPtr& correspondences,
+                                             const Match3dConfig& config);
+
+/// Fills mahalanobis2 and consistent of every hypothesis.
+void GateByPrior(const UncertainPose& prior, const Match3dConfig& config, std::vector<Hypothesis>* hypotheses);
+
+/// The p-quantile of the χ² distribution with 6 degrees of freedom (closed-form CDF, bisection).
+double ChiSquare6Quantile(double p);
+
+}  // namespace regolith::slam

@@ -1,0 +1,96 @@
+#pragma once
+// Settings of the 3D-structure loop matcher (DESIGN.md §4 loop/match3d, paper §IV-A), nested in
+// PipelineConfig as `match3d`. Defaults chosen by measurement on the shipped scenarios
+// (see the issue 7 closing note and bench_match3d).
+#include <string>
+
+#include "slam/common/config_fields.h"
+
+namespace regolith::slam {
+
+/// Per-submap features, computed once when a submap closes.
+struct Match3dFeatureConfig {
+  double downsample_m = 0.05;          ///< voxel of the copy that normals, keypoints and CSHOT use (0 = none) [m]
+  double normal_radius_m = 0.15;       ///< support of NormalEstimationOMP (PCA curvature too) [m]
+  std::string keypoints = "curvature"; ///< "curvature" (PCA λ0/Σλ + NMS) or "iss" (ISSKeypoint3D)
+  double min_curvature = 0.04;         ///< curvature keypoints: λ0/(λ0+λ1+λ2) above this [-]
+  double nms_radius_m = 0.15;          ///< non-maximum suppression radius; ISS non-max radius too [m]
+  double iss_salient_radius_m = 0.3;   ///< ISS: scatter-matrix support [m]
+  double iss_gamma = 0.975;            ///< ISS: λ2/λ1 and λ3/λ2 ratio thresholds [-]
+  bool obstacles_only = false;         ///< keep keypoints well above the local ground only (paper, lab)
+  double ground_cell_m = 1.0;          ///< obstacles: side of the local ground-height cells [m]
+  double obstacle_height_m = 0.08;     ///< obstacles: height above the cell's ground level [m]
+  int max_keypoints = 1500;            ///< keep the most curved ones beyond this [-]
+  double shot_radius_m = 0.4;          ///< CSHOT support radius [m]
+  double lrf_radius_m = 0.4;           ///< BOARD local reference frame radius [m]
+  int flann_trees = 4;                 ///< randomized kd-trees of the descriptor index [-]
+  template <class V>
+  void VisitFields(V& v) {
+    using config::Bound;
+    v.Num("downsample_m", downsample_m, "m", Bound::NonNegative(), "voxel of the copy used for the features (0 = none)");
+    v.Num("normal_radius_m", normal_radius_m, "m", Bound::Positive(), "support radius of the normals and PCA curvature");
+    v.Choice("keypoints", keypoints, {"curvature", "iss"}, "keypoint detector");
+    v.Num("min_curvature", min_curvature, "-", Bound::Open(0, 1.0 / 3.0), "curvature keypoints: minimum λ0/(λ0+λ1+λ2)");
+    v.Num("nms_radius_m", nms_radius_m, "m", Bound::Positive(), "non-maximum suppression radius");
+    v.Num("iss_salient_radius_m", iss_salient_radius_m, "m", Bound::Positive(), "ISS salient radius");
+    v.Num("iss_gamma", iss_gamma, "-", Bound::OpenClosed(0, 1), "ISS eigenvalue ratio thresholds");
+    v.Flag("obstacles_only", obstacles_only, "keypoints only on points well above the local ground");
+    v.Num("ground_cell_m", ground_cell_m, "m", Bound::Positive(), "obstacles: local ground cell side");
+    v.Num("obstacle_height_m", obstacle_height_m, "m", Bound::Positive(), "obstacles: minimum height above ground");
+    v.Num("max_keypoints", max_keypoints, "-", Bound::Closed(1, 1e6), "most curved keypoints kept");
+    v.Num("shot_radius_m", shot_radius_m, "m", Bound::Positive(), "CSHOT support radius");
+    v.Num("lrf_radius_m", lrf_radius_m, "m", Bound::Positive(), "BOARD local reference frame radius");
+    v.Num("flann_trees", flann_trees, "-", Bound::Closed(1, 64), "randomized kd-trees of the descriptor index");
+  }
+};
+
+/// Per candidate pair.
+struct Match3dConfig {
+  Match3dFeatureConfig features;
+  double max_descriptor_dist2 = 0.25;  ///< squared L2 distance of a CSHOT correspondence, at most [-]
+  int flann_checks = 256;              ///< leaves visited per approximate query [-]
+  bool exact_search = false;           ///< exact kd-tree instead of FLANN (baseline; slow) [-]
+  int min_correspondences = 8;         ///< fewer descriptor matches: too_few_correspondences [-]
+  double hough_bin_m = 0.3;            ///< Hough3DGrouping bin size (and its RANSAC inlier threshold) [m]
+  double hough_threshold = 5.0;        ///< Hough3DGrouping minimum votes of a cluster [-]
+  double prior_quantile = 0.997;       ///< χ²(6) quantile of the prior gate [-]
+  double hypothesis_sigma_rad = 0.035; ///< σ of a Hough hypothesis' rotation, added to the prior [rad]
+  double hypothesis_sigma_m = 0.1;     ///< σ of a Hough hypothesis' translation, added to the prior [m]
+  std::string icp = "point_to_plane";  ///< "point_to_plane" or "gicp"
+  double icp_voxel_m = 0.1;            ///< clouds downsampled to this for ICP [m]
+  double icp_max_corr_m = 0.3;         ///< ICP correspondence distance (also for overlap) [m]
+  int icp_iterations = 40;             ///< ICP maximum iterations [-]
+  double max_fitness_m = 0.05;         ///< mean point-to-plane residual of the overlap, at most [m]
+  double overlap_dist_m = 0.1;         ///< a point overlaps when its neighbour is this close [m]
+  double min_overlap = 0.3;            ///< overlapping fraction of the smaller cloud, at least [-]
+  double cov_floor_rad = 0.005;        ///< σ added to the ICP covariance's rotation [rad]
+  double cov_floor_m = 0.01;           ///< σ added to the ICP covariance's translation [m]
+  int seed = 7;                        ///< seed of FLANN's randomized trees [-]
+  template <class V>
+  void VisitFields(V& v) {
+    using config::Bound;
+    v.Sub("features", features);
+    v.Num("max_descriptor_dist2", max_descriptor_dist2, "-", Bound::Positive(), "squared CSHOT distance of a match");
+    v.Num("flann_checks", flann_checks, "-", Bound::Closed(1, 1e6), "FLANN leaves checked per query");
+    v.Flag("exact_search", exact_search, "exact kd-tree descriptor search (slow baseline)");
+    v.Num("min_correspondences", min_correspondences, "-", Bound::Closed(3, 1e6), "minimum descriptor matches");
+    v.Num("hough_bin_m", hough_bin_m, "m", Bound::Positive(), "Hough3DGrouping bin size");
+    v.Num("hough_threshold", hough_threshold, "-", Bound::Positive(), "Hough3DGrouping minimum votes");
+    v.Num("prior_quantile", prior_quantile, "-", Bound::Open(0, 1), "χ²(6) quantile of the prior gate");
+    v.Angle("hypothesis_sigma_deg", hypothesis_sigma_rad, Bound::Positive(), "σ of a hypothesis' rotation in the gate");
+    v.Num("hypothesis_sigma_m", hypothesis_sigma_m, "m", Bound::Positive(), "σ of a hypothesis' translation in the gate");
+    v.Choice("icp", icp, {"point_to_plane", "gicp"}, "ICP variant");
+    v.Num("icp_voxel_m", icp_voxel_m, "m", Bound::Positive(), "voxel of the ICP clouds");
+    v.Num("icp_max_corr_m", icp_max_corr_m, "m", Bound::Positive(), "ICP correspondence distance");
+    v.Num("icp_iterations", icp_iterations, "-", Bound::Closed(1, 1000), "ICP maximum iterations");
+    v.Num("max_fitness_m", max_fitness_m, "m", Bound::Positive(), "maximum mean residual after ICP");
+    v.Num("overlap_dist_m", overlap_dist_m, "m", Bound::Positive(), "overlap neighbour distance");
+    v.Num("min_overlap", min_overlap, "-", Bound::OpenClosed(0, 1), "minimum overlapping fraction");
+    v.Angle("cov_floor_deg", cov_floor_rad, Bound::Positive(), "σ floor of the rotation covariance");
+    v.Num("cov_floor_m", cov_floor_m, "m", Bound::Positive(), "σ floor of the translation covariance");
+    v.Num("seed", seed, "-", Bound::NonNegative(), "seed of the randomized kd-trees");
+  }
+  bool IsValid(std::string* why) const;
+};
+
+}  // namespace regolith::slam

@@ -1,0 +1,51 @@
+#pragma once
+// Loop closing by 3D structure (paper §IV-A, DESIGN.md §4 loop/match3d): CSHOT correspondences
+// of curvature keypoints -> Hough3D hypotheses -> χ² gate against the graph prior -> the most
+// voted consistent one refined by ICP, accepted on fitness and overlap. Rejection reasons:
+// no_keypoints, too_few_correspondences, no_cluster, prior_inconsistent, icp_not_converged,
+// icp_fitness, low_overlap.
+#include <memory>
+#include <string>
+
+#include "slam/loop/loop_matcher.h"
+#include "slam/loop/match3d/feature_cache.h"
+#include "slam/loop/match3d/icp_refine.h"
+
+namespace regolith::slam {
+
+/// A MatchResult with what each stage saw (for tests, benchmarks and tuning).
+struct Match3dResult {
+  MatchResult result;
+  int query_keypoints = 0;
+  int match_keypoints = 0;
+  int correspondences = 0;    ///< descriptor matches below the distance threshold
+  int hypotheses = 0;         ///< Hough clusters
+  int consistent = 0;         ///< hypotheses inside the prior gate
+  int votes = 0;              ///< votes of the chosen hypothesis
+  double mahalanobis2 = 0.0;  ///< of the chosen hypothesis [-]
+  IcpResult icp;
+};
+
+class Match3dMatcher : public LoopMatcher {
+ public:
+  /// `cache` may be shared with other matchers of the same feature settings; nullptr: a
+  /// private cache. Throws std::invalid_argument for an invalid config.
+  explicit Match3dMatcher(const Match3dConfig& config, std::shared_ptr<Match3dFeatureCache> cache = nullptr);
+  std::string Modality() const override { return "3d"; }
+  void OnSubmapClosed(const Submap& submap) override;
+  MatchResult Match(const Submap& query, const Submap& match, const UncertainPose& prior) override;
+  /// The pair stage on given features; T_query_match maps match-submap points into the query.
+  Match3dResult MatchFeatures(const SubmapFeatures& query, const SubmapFeatures& match,
+                              const UncertainPose& prior) const;
+  const std::shared_ptr<Match3dFeatureCache>& cache() const { return cache_; }
+
+ private:
+  Match3dConfig config_;
+  std::shared_ptr<Match3dFeatureCache> cache_;
+};
+
+/// The construction used by the matcher factory of `--matching 3d|both`.
+std::unique_ptr<LoopMatcher> MakeMatch3dMatcher(const Match3dConfig& config,
+                                                std::shared_ptr<Match3dFeatureCache> cache = nullptr);
+
+}  // namespace regolith::slam

@@ -1,0 +1,151 @@
+#include "slam/loop/match3d/submap_features.h"
+
+#include <pcl/features/board.h>
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/features/shot_omp.h>
+#include <pcl/filters/voxel_grid.h>
+
+#include <cmath>
+
+#include "slam/loop/match3d/keypoints.h"
+
+namespace regolith::slam {
+namespace {
+
+// Finite points, voxel-averaged when leaf_m > 0 (colour averaged too: grey stays grey).
+Cloud::Ptr Downsample(const Cloud& cloud, double leaf_m) {
+  Cloud::Ptr finite(new Cloud);
+  finite->reserve(cloud.size());
+  for (const auto& p : cloud.points) {
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(p);
+  }
+  if (leaf_m <= 0.0 || finite->empty()) return finite;
+  Cloud::Ptr out(new Cloud);
+  pcl::VoxelGrid<pcl::PointXYZRGB> grid;
+  grid.setInputCloud(finite);
+  grid.setLeafSize(leaf_m, leaf_m, leaf_m);
+  grid.filter(*out);
+  return out;
+}
+
+// Normals oriented up (towards a far point above the gravity-aligned submap frame), so that
+// both submaps of a pair agree on the side of the surface; curvature = λ0/(λ0+λ1+λ2).
+template <class PointT>
+pcl::PointCloud<pcl::Normal>::Ptr Normals(const typename pcl::PointCloud<PointT>::Ptr& cloud, double radius_m) {
+  pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
+  pcl::NormalEstimationOMP<PointT, pcl::Normal> ne;
+  ne.setInputCloud(cloud);
+  ne.setRadiusSearch(radius_m);
+  ne.setViewPoint(0.0f, 0.0f, 1000.0f);
+  ne.setNumberOfThreads(0);
+  ne.compute(*normals);
+  return normals;
+}
+
+std::vector<int> DetectKeypoints(const SubmapFeatures& f, const Match3dFeatureConfig& config) {
+  const std::vector<bool> allowed = config.obstacles_only ? AboveLocalGround(*f.cloud, config) : std::vector<bool>{};
+  if (config.keypoints == "curvature") return CurvatureKeypoints(*f.cloud, *f.normals, config, allowed);
+  std::vector<int> iss = IssKeypoints(*f.cloud, *f.normals, config);
+  if (allowed.empty()) return iss;
+  std::vector<int> kept;
+  for (int i : iss) {
+    if (allowed[i]) kept.push_back(i);
+  }
+  return kept;
+}
+
+// BOARD frames and CSHOT descriptors (in those frames) of `keypoints` over the whole cloud.
+void Describe(const Cloud::Ptr& keypoints, SubmapFeatures& f, const Match3dFeatureConfig& config,
+              pcl::PointCloud<pcl::ReferenceFrame>::Ptr& lrfs, pcl::PointCloud<pcl::SHOT1344>& shot) {
+  pcl::BOARDLocalReferenceFrameEstimation<pcl::PointXYZRGB, pcl::Normal, pcl::ReferenceFrame> board;
+  board.setInputCloud(keypoints);
+  board.setSearchSurface(f.cloud);
+  board.setInputNormals(f.normals);
+  board.setRadiusSearch(config.lrf_radius_m);
+  board.setFindHoles(true);
+  board.compute(*lrfs);
+  pcl::SHOTColorEstimationOMP<pcl::PointXYZRGB, pcl::Normal, pcl::SHOT1344> cshot;
+  cshot.setInputCloud(keypoints);
+  cshot.setSearchSurface(f.cloud);
+  cshot.setInputNormals(f.normals);
+  cshot.setInputReferenceFrames(lrfs);
+  cshot.setRadiusSearch(config.shot_radius_m);
+  cshot.setNumberOfThreads(0);
+  cshot.compute(shot);
+}
+
+bool Finite(const pcl::ReferenceFrame& rf, const pcl::SHOT1344& d) {
+  for (float v : rf.rf) {
+    if (!std::isfinite(v)) return false;
+  }
+  for (float v : d.descriptor) {
+    if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+// Keeps the keypoints whose frame and descriptor are finite and builds the descriptor index.
+void KeepFinite(const Cloud& detected, const pcl::PointCloud<pcl::ReferenceFrame>& lrfs,
+                const pcl::PointCloud<pcl::SHOT1344>& shot, const Match3dConfig& config, SubmapFeatures& f) {
+  f.keypoints.reset(new Cloud);
+  f.lrfs.reset(new pcl::PointCloud<pcl::ReferenceFrame>);
+  for (size_t i = 0; i < detected.size() && i < shot.size() && i < lrfs.size(); ++i) {
+    if (!Finite(lrfs[i], shot[i])) continue;
+    f.keypoints->push_back(detected[i]);
+    f.lrfs->push_back(lrfs[i]);
+    f.descriptors.insert(f.descriptors.end(), shot[i].descriptor, shot[i].descriptor + kCshotSize);
+  }
+  if (f.keypoints->empty()) return;
+  const flann::Matrix<float> data(f.descriptors.data(), f.keypoints->size(), kCshotSize);
+  f.index = std::make_unique<DescriptorIndex>(data, flann::KDTreeIndexParams(config.features.flann_trees));
+  flann::seed_random(static_cast<unsigned>(config.seed));  // FLANN's randomized trees draw from rand()
+  f.index->buildIndex();
+}
+
+// The ICP copy: a coarser voxel of the feature cloud with its own normals.
+pcl::PointCloud<pcl::PointNormal>::Ptr IcpCloud(const Cloud& cloud, const Match3dConfig& config) {
+  pcl::PointCloud<pcl::PointXYZ>::Ptr xyz(new pcl::PointCloud<pcl::PointXYZ>);
+  for (const auto& p : Downsample(cloud, config.icp_voxel_m)->points) xyz->emplace_back(p.x, p.y, p.z);
+  pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
+  if (xyz->empty()) return out;
+  const auto normals = Normals<pcl::PointXYZ>(xyz, std::max(config.features.normal_radius_m, 2.5 * config.icp_voxel_m));
+  for (size_t i = 0; i < xyz->size(); ++i) {
+    pcl::PointNormal p;
+    p.x = (*xyz)[i].x, p.y = (*xyz)[i].y, p.z = (*xyz)[i].z;
+    p.normal_x = (*normals)[i].normal_x, p.normal_y = (*normals)[i].normal_y, p.normal_z = (*normals)[i].normal_z;
+    p.curvature = (*normals)[i].curvature;
+    if (std::isfinite(p.normal_x)) out->push_back(p);
+  }
+  return out;
+}
+
+}  // namespace
+
+SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const Match3dConfig& config) {
+  auto f = std::make_shared<SubmapFeatures>();
+  f->submap_id = submap_id;
+  f->input_points = cloud.size();
+  f->cloud = Downsample(cloud, config.features.downsample_m);
+  f->keypoints.reset(new Cloud);
+  f->lrfs.reset(new pcl::PointCloud<pcl::ReferenceFrame>);
+  f->icp_cloud = IcpCloud(*f->cloud, config);
+  if (f->cloud->size() < 10) {
+    f->reason = "no_keypoints";
+    return f;
+  }
+  f->normals = Normals<pcl::PointXYZRGB>(f->cloud, config.features.normal_radius_m);
+  const std::vector<int> indices = DetectKeypoints(*f, config.features);
+  f->detected_keypoints = static_cast<int>(indices.size());
+  Cloud::Ptr detected(new Cloud);
+  for (int i : indices) detected->push_back((*f->cloud)[i]);
+  if (!detected->empty()) {
+    pcl::PointCloud<pcl::ReferenceFrame>::Ptr lrfs(new pcl::PointCloud<pcl::ReferenceFrame>);
+    pcl::PointCloud<pcl::SHOT1344> shot;
+    Describe(detected, *f, config.features, lrfs, shot);
+    KeepFinite(*detected, *lrfs, shot, config, *f);
+  }
+  if (f->keypoints->empty()) f->reason = "no_keypoints";
+  return f;
+}
+
+}  // namespace regolith::slam

@@ -1,0 +1,45 @@
+#pragma once
+// Per-submap features of the 3D matcher (paper §IV-A), computed once when a submap closes:
+// normals on a downsampled copy, curvature (or ISS) keypoints, BOARD local reference frames,
+// CSHOT descriptors (grey intensity as colour) without NaNs, the approximate descriptor index,
+// and the ICP cloud with normals.
+#include <flann/flann.hpp>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "slam/frontend/stereo_depth.h"
+#include "slam/loop/match3d/match3d_config.h"
+
+namespace regolith::slam {
+
+/// CSHOT (pcl::SHOT1344) length: 352 shape + 992 colour bins.
+constexpr int kCshotSize = 1344;
+
+using DescriptorIndex = flann::Index<flann::L2<float>>;
+
+struct SubmapFeatures {
+  int submap_id = -1;
+  size_t input_points = 0;                       ///< points of the submap cloud
+  Cloud::Ptr cloud;                              ///< downsampled copy, submap frame [m]
+  pcl::PointCloud<pcl::Normal>::Ptr normals;     ///< normals + PCA curvature of `cloud`
+  Cloud::Ptr keypoints;                          ///< keypoints with a finite descriptor [m]
+  pcl::PointCloud<pcl::ReferenceFrame>::Ptr lrfs;  ///< BOARD frames, one per keypoint
+  std::vector<float> descriptors;                ///< keypoints × kCshotSize, row-major [-]
+  std::unique_ptr<DescriptorIndex> index;        ///< FLANN randomized kd-trees over `descriptors`
+  pcl::PointCloud<pcl::PointNormal>::Ptr icp_cloud;  ///< ICP voxel copy with normals [m]
+  int detected_keypoints = 0;                    ///< before dropping NaN descriptors/LRFs
+  std::string reason;                            ///< "no_keypoints" when unusable, else empty
+  size_t size() const { return keypoints ? keypoints->size() : 0; }
+};
+
+using SubmapFeaturesPtr = std::shared_ptr<const SubmapFeatures>;
+
+/// Computes every feature of one submap cloud (given in the submap frame). Never throws on
+/// degenerate input: an empty or featureless cloud gives reason "no_keypoints".
+SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const Match3dConfig& config);
+
+}  // namespace regolith::slam
