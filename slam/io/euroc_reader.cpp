@@ -1,52 +1,75 @@
 #include "slam/io/euroc_reader.h"
 
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <filesystem>
-#include <map>
 #include <stdexcept>
 
 #include "slam/io/csv.h"
+#include "slam/io/stereo_rectification.h"
+#include "slam/io/time_stamp.h"
 
 namespace regolith::slam::io {
 namespace fs = std::filesystem;
 
-struct EurocDataset::Rectification {
-  cv::Mat map_x[2], map_y[2];  ///< per camera (0 = left), CV_32FC1
-};
-
 namespace {
 
-bool AlreadyRectified(const EurocCamera& c0, const EurocCamera& c1, const Eigen::Isometry3d& T_c0_c1) {
-  auto zero = [](const std::vector<double>& d) {
-    for (double v : d) if (v != 0.0) return false;
-    return true;
-  };
-  const double b = T_c0_c1.translation().x();
-  return zero(c0.distortion) && zero(c1.distortion) &&
-         (c0.intrinsics - c1.intrinsics).norm() <= 1e-9 * c0.intrinsics.norm() &&
-         (T_c0_c1.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-9 && b > 0.0 &&
-         T_c0_c1.translation().tail<2>().norm() < 1e-9 * b;
-}
+struct ImageRow {
+  int64_t t_ns = 0;
+  std::string file;  ///< full path
+  int line = 0;      ///< row in data.csv
+};
 
-cv::Mat CameraMatrix(const EurocCamera& c) {
-  return (cv::Mat_<double>(3, 3) << c.intrinsics[0], 0, c.intrinsics[2], 0, c.intrinsics[1],
-          c.intrinsics[3], 0, 0, 1);
-}
+std::string At(const std::string& path, int line) { return path + ":" + std::to_string(line) + ": "; }
 
-std::vector<std::pair<int64_t, std::string>> ReadImageList(const std::string& cam_dir) {
+/// cam_dir/data.csv: increasing stamps, and every listed image exists (a row cut short names a
+/// file that does not, and is reported here with its line rather than later as unreadable).
+std::vector<ImageRow> ReadImageList(const std::string& cam_dir) {
   const std::string path = cam_dir + "/data.csv";
-  std::vector<std::pair<int64_t, std::string>> list;
+  std::vector<ImageRow> list;
   for (const CsvRow& row : ReadCsv(path)) {
     CsvRequireFields(path, row, 2);
-    list.emplace_back(CsvInt64(path, row, 0), cam_dir + "/data/" + row.fields[1]);
-    if (list.size() > 1 && list.back().first <= list[list.size() - 2].first) {
-      throw std::runtime_error(path + ":" + std::to_string(row.line) + ": timestamps must increase");
+    list.push_back({CsvInt64(path, row, 0), cam_dir + "/data/" + row.fields[1], row.line});
+    if (list.size() > 1 && list.back().t_ns <= list[list.size() - 2].t_ns) {
+      throw std::runtime_error(At(path, row.line) + "timestamps must increase");
+    }
+    if (row.fields[1].empty() || !fs::is_regular_file(list.back().file)) {
+      throw std::runtime_error(At(path, row.line) + "image '" + row.fields[1] + "' does not exist in " + cam_dir +
+                               "/data (a malformed or truncated row?)");
     }
   }
   if (list.empty()) throw std::runtime_error(path + ": no images listed");
   return list;
+}
+
+/// Both cameras must list the same stamps: the first row of either without a partner is named.
+void CheckEqualStamps(const std::vector<ImageRow>& a, const std::string& a_csv, const std::vector<ImageRow>& b,
+                      const std::string& b_csv) {
+  const std::string counts = " (" + a_csv + " lists " + std::to_string(a.size()) + " images, " + b_csv + " lists " +
+                             std::to_string(b.size()) + ")";
+  size_t j = 0;
+  for (size_t i = 0; i < a.size() || j < b.size();) {
+    if (j == b.size() || (i < a.size() && a[i].t_ns < b[j].t_ns)) {
+      throw std::runtime_error(At(a_csv, a[i].line) + "stamp " + std::to_string(a[i].t_ns) + " has no image in " +
+                               b_csv + counts);
+    }
+    if (i == a.size() || b[j].t_ns < a[i].t_ns) {
+      throw std::runtime_error(At(b_csv, b[j].line) + "stamp " + std::to_string(b[j].t_ns) + " has no image in " +
+                               a_csv + counts);
+    }
+    ++i, ++j;
+  }
+}
+
+/// Empty if the IMU samples span the images (first sample at or before the first image, last at
+/// or after the last, each within one sample period `slack_ns`), else what is missing.
+std::string ImuCoverage(const std::vector<ImuSample>& imu, int64_t first_ns, int64_t last_ns, int64_t slack_ns,
+                        const std::string& csv) {
+  auto s = [](int64_t ns) { return SecondsText(ns); };
+  if (imu.empty()) return csv + ": no IMU samples";
+  if (imu.front().t_ns <= first_ns + slack_ns && imu.back().t_ns >= last_ns - slack_ns) return "";
+  return csv + ": IMU samples cover " + s(imu.front().t_ns) + " .. " + s(imu.back().t_ns) +
+         " s, but the images span " + s(first_ns) + " .. " + s(last_ns) + " s";
 }
 
 std::vector<ImuSample> ReadImu(const std::string& path) {
@@ -103,49 +126,7 @@ EurocDataset::~EurocDataset() = default;
 EurocDataset::EurocDataset(EurocDataset&&) noexcept = default;
 EurocDataset& EurocDataset::operator=(EurocDataset&&) noexcept = default;
 
-/// The rectified stereo calibration of a EuRoC pair; fills *rectify when the pair needs remapping.
-StereoCalibration EurocDataset::StereoCalibrationOf(const EurocCamera& c0, const EurocCamera& c1,
-                                                    const Eigen::Isometry3d& T_body_imu,
-                                                    std::unique_ptr<Rectification>* rectify) {
-  // Body = IMU frame, as in EuRoC (its imu0 T_BS is the identity, but do not rely on it).
-  const Eigen::Isometry3d T_imu_cam0 = T_body_imu.inverse() * c0.T_body_cam;
-  const Eigen::Isometry3d T_c0_c1 = c0.T_body_cam.inverse() * c1.T_body_cam;
-  StereoCalibration cal;
-  cal.width = c0.width;
-  cal.height = c0.height;
-  if (AlreadyRectified(c0, c1, T_c0_c1)) {
-    cal.K << c0.intrinsics[0], 0, c0.intrinsics[2], 0, c0.intrinsics[1], c0.intrinsics[3], 0, 0, 1;
-    cal.baseline_m = T_c0_c1.translation().x();
-    cal.T_body_cam = T_imu_cam0;
-  } else {
-    const Eigen::Isometry3d T_c1_c0 = T_c0_c1.inverse();
-    cv::Mat R(3, 3, CV_64F), T(3, 1, CV_64F), R1, R2, P1, P2, Q;
-    for (int r = 0; r < 3; ++r) {
-      T.at<double>(r) = T_c1_c0.translation()[r];
-      for (int c = 0; c < 3; ++c) R.at<double>(r, c) = T_c1_c0.linear()(r, c);
-    }
-    const cv::Size size(c0.width, c0.height);
-    cv::stereoRectify(CameraMatrix(c0), c0.distortion, CameraMatrix(c1), c1.distortion, size, R, T,
-                      R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0);
-    (*rectify) = std::make_unique<Rectification>();
-    cv::initUndistortRectifyMap(CameraMatrix(c0), c0.distortion, R1, P1, size, CV_32FC1,
-                                (*rectify)->map_x[0], (*rectify)->map_y[0]);
-    cv::initUndistortRectifyMap(CameraMatrix(c1), c1.distortion, R2, P2, size, CV_32FC1,
-                                (*rectify)->map_x[1], (*rectify)->map_y[1]);
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) cal.K(r, c) = P1.at<double>(r, c);
-    }
-    cal.baseline_m = -P2.at<double>(0, 3) / P2.at<double>(0, 0);
-    Eigen::Matrix3d R1e;
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) R1e(r, c) = R1.at<double>(r, c);
-    }
-    Eigen::Isometry3d T_cam0_rect = Eigen::Isometry3d::Identity();
-    T_cam0_rect.linear() = R1e.transpose();  // p_rect = R1 p_cam0
-    cal.T_body_cam = T_imu_cam0 * T_cam0_rect;
-  }
-  return cal;
-}
+bool EurocDataset::rectifies() const { return rectifier_->remaps(); }
 
 EurocDataset EurocDataset::Open(const std::string& dir) {
   EurocDataset d;
@@ -157,24 +138,20 @@ EurocDataset EurocDataset::Open(const std::string& dir) {
     throw std::runtime_error(d.mav0_ + "/cam1/sensor.yaml: resolution differs from cam0's");
   }
   d.camera_rate_hz_ = c0.rate_hz;
-  d.calibration_ = StereoCalibrationOf(c0, c1, d.imu_noise_.T_body_imu, &d.rectify_);
+  d.rectifier_ = std::make_unique<StereoRectifier>(c0, c1, d.imu_noise_.T_body_imu);
+  d.calibration_ = d.rectifier_->calibration();
   const StereoCalibration& cal = d.calibration_;
   std::string why;
   if (!cal.IsValid(&why)) throw std::runtime_error(d.mav0_ + ": invalid stereo calibration: " + why);
 
   const auto left = ReadImageList(d.mav0_ + "/cam0");
-  const auto right_list = ReadImageList(d.mav0_ + "/cam1");
-  const std::map<int64_t, std::string> right(right_list.begin(), right_list.end());
-  for (const auto& [t_ns, file] : left) {
-    const auto it = right.find(t_ns);
-    if (it == right.end()) {
-      ++d.unpaired_frames_;
-      continue;
-    }
-    d.frames_.push_back({t_ns, file, it->second});
-  }
-  if (d.frames_.empty()) throw std::runtime_error(d.mav0_ + ": no cam0/cam1 image pairs with equal timestamps");
+  const auto right = ReadImageList(d.mav0_ + "/cam1");
+  CheckEqualStamps(left, d.mav0_ + "/cam0/data.csv", right, d.mav0_ + "/cam1/data.csv");
+  for (size_t i = 0; i < left.size(); ++i) d.frames_.push_back({left[i].t_ns, left[i].file, right[i].file});
   d.imu_ = ReadImu(d.mav0_ + "/imu0/data.csv");
+  const int64_t period_ns = d.imu_noise_.rate_hz > 0.0 ? static_cast<int64_t>(1e9 / d.imu_noise_.rate_hz) : 0;
+  d.imu_coverage_issue_ = ImuCoverage(d.imu_, d.frames_.front().t_ns, d.frames_.back().t_ns, period_ns,
+                                      d.mav0_ + "/imu0/data.csv");
   const std::string gt = d.mav0_ + "/state_groundtruth_estimate0/data.csv";
   if (fs::exists(gt)) d.ground_truth_ = ReadGroundTruth(gt);
   return d;
@@ -196,11 +173,7 @@ StereoFrame EurocDataset::LoadFrame(size_t i) const {
       throw std::runtime_error(*files[cam] + ": size " + std::to_string(image.cols) + "x" +
                                std::to_string(image.rows) + " differs from sensor.yaml");
     }
-    if (rectify_) {
-      cv::remap(image, *out[cam], rectify_->map_x[cam], rectify_->map_y[cam], cv::INTER_LINEAR);
-    } else {
-      *out[cam] = image;
-    }
+    *out[cam] = rectifier_->Rectify(cam, image);
   }
   return frame;
 }

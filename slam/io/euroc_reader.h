@@ -14,6 +14,8 @@
 
 namespace regolith::slam::io {
 
+class StereoRectifier;
+
 /// One EuRoC camera's sensor.yaml.
 struct EurocCamera {
   int width = 0, height = 0;                                      ///< [px]
@@ -47,12 +49,13 @@ EurocImuNoise ReadEurocImuYaml(const std::string& path);
 class EurocDataset {
  public:
   /// `dir` is the sequence folder (containing mav0/) or mav0 itself. Reads calibration, the
-  /// frame lists, IMU and (if present) ground truth; throws std::runtime_error naming the file
-  /// and line of anything missing or malformed.
+  /// frame lists, IMU and (if present) ground truth, and checks them: increasing stamps,
+  /// well-formed rows whose images exist, equal cam0/cam1 stamps. Throws std::runtime_error
+  /// naming the file and line of anything missing, malformed or inconsistent.
   static EurocDataset Open(const std::string& dir);
 
   const StereoCalibration& calibration() const { return calibration_; }
-  bool rectifies() const { return rectify_ != nullptr; }  ///< images are remapped on load
+  bool rectifies() const;  ///< images are remapped on load (lens distortion or rotated cameras)
   const EurocImuNoise& imu_noise() const { return imu_noise_; }
   double camera_rate_hz() const { return camera_rate_hz_; }
   size_t size() const { return frames_.size(); }
@@ -62,19 +65,16 @@ class EurocDataset {
   const std::vector<ImuSample>& imu() const { return imu_; }
   bool has_ground_truth() const { return !ground_truth_.empty(); }
   const std::vector<GroundTruthPose>& ground_truth() const { return ground_truth_; }
-  /// cam0 frames without a cam1 image of the same timestamp (dropped from the sequence).
-  int unpaired_frames() const { return unpaired_frames_; }
+  /// Empty if imu0 covers the image span, else the gap (file and times). Odometry that needs
+  /// the IMU must refuse such a dataset; SimulatedOdometry may run with a warning.
+  const std::string& imu_coverage_issue() const { return imu_coverage_issue_; }
 
-  struct Rectification;
   ~EurocDataset();
   EurocDataset(EurocDataset&&) noexcept;
   EurocDataset& operator=(EurocDataset&&) noexcept;
 
  private:
   EurocDataset();
-  static StereoCalibration StereoCalibrationOf(const EurocCamera& c0, const EurocCamera& c1,
-                                               const Eigen::Isometry3d& T_body_imu,
-                                               std::unique_ptr<Rectification>* rectify);
   struct FrameFiles {
     int64_t t_ns = 0;
     std::string left, right;
@@ -86,8 +86,8 @@ class EurocDataset {
   std::vector<FrameFiles> frames_;
   std::vector<ImuSample> imu_;
   std::vector<GroundTruthPose> ground_truth_;
-  int unpaired_frames_ = 0;
-  std::unique_ptr<Rectification> rectify_;
+  std::string imu_coverage_issue_;
+  std::unique_ptr<StereoRectifier> rectifier_;  ///< the one rectification code (stereo_rectification.h)
 };
 
 }  // namespace regolith::slam::io

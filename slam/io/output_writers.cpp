@@ -1,10 +1,11 @@
 #include "slam/io/output_writers.h"
 
-#include <cinttypes>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "slam/io/time_stamp.h"
 
 namespace regolith::slam::io {
 namespace {
@@ -28,8 +29,7 @@ void WriteTum(const std::string& path, const std::vector<StampedPose>& poses) {
   for (const auto& pose : poses) {
     const Eigen::Vector3d t = pose.T_world_body.translation();
     const Eigen::Quaterniond q(pose.T_world_body.rotation());
-    const int64_t s = pose.t_ns / 1000000000, ns = pose.t_ns % 1000000000;
-    std::snprintf(line, sizeof(line), "%" PRId64 ".%09" PRId64 " %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", s, ns,
+    std::snprintf(line, sizeof(line), "%s %.9f %.9f %.9f %.9f %.9f %.9f %.9f\n", SecondsText(pose.t_ns).c_str(),
                   t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w());
     os << line;
   }
@@ -49,12 +49,8 @@ std::vector<StampedPose> ReadTum(const std::string& path) {
     if (!(ss >> stamp >> x >> y >> z >> qx >> qy >> qz >> qw)) {
       throw std::runtime_error(path + ":" + std::to_string(line) + ": expected 8 numbers 't x y z qx qy qz qw'");
     }
-    const size_t dot = stamp.find('.');
     StampedPose p;
-    const std::string secs = stamp.substr(0, dot);
-    std::string frac = dot == std::string::npos ? "" : stamp.substr(dot + 1);
-    frac = (frac + "000000000").substr(0, 9);
-    p.t_ns = std::stoll(secs) * 1000000000 + std::stoll(frac);
+    p.t_ns = ParseSecondsText(stamp, path + ":" + std::to_string(line));
     p.T_world_body.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
     p.T_world_body.translation() = Eigen::Vector3d(x, y, z);
     poses.push_back(p);

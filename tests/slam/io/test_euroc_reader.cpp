@@ -142,13 +142,46 @@ TEST(EurocReader, MissingFilesAreNamed) {
   EXPECT_NE(ErrorOf(no_yaml).find("cam0/sensor.yaml: missing key 'T_BS'"), std::string::npos) << ErrorOf(no_yaml);
   const fs::path no_png = MakeTree("missing_png");
   fs::remove(no_png / "mav0/cam1/data/1403636579763555584.png");
-  const EurocDataset d = EurocDataset::Open(no_png.string());
+  EXPECT_NE(ErrorOf(no_png).find("cam1/data.csv:2: image '1403636579763555584.png' does not exist"), std::string::npos)
+      << "a listed image that is missing is named when the dataset is opened: " << ErrorOf(no_png);
+  const fs::path bad_png = MakeTree("unreadable_png");
+  std::ofstream(bad_png / "mav0/cam1/data/1403636579763555584.png") << "not a png";
+  const EurocDataset d = EurocDataset::Open(bad_png.string());
   try {
     d.LoadFrame(0);
-    FAIL() << "expected an error for the missing image";
+    FAIL() << "expected an error for the unreadable image";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("1403636579763555584.png: cannot read image"), std::string::npos) << e.what();
   }
+}
+
+// Issue 12 "Dataset consistency": checked when the dataset is opened, named by file and line.
+TEST(EurocReader, CamerasWithDifferentStampsAreRejectedWithFileAndLine) {
+  const fs::path root = MakeTree("unequal_stamps");
+  Write(root / "mav0/cam0/data.csv", "#timestamp [ns],filename\n1403636579763555584,1403636579763555584.png\n");
+  const std::string e = ErrorOf(root);
+  EXPECT_NE(e.find("cam1/data.csv:3: stamp 1403636579813555456 has no image in"), std::string::npos) << e;
+  EXPECT_NE(e.find("lists 1 images"), std::string::npos) << "the counts are given: " << e;
+}
+
+TEST(EurocReader, ARowCutMidLineIsNamedWhenOpened) {
+  const fs::path root = MakeTree("cut_row");
+  Write(root / "mav0/cam0/data.csv",
+        "#timestamp [ns],filename\n1403636579763555584,1403636579763555584.png\n1403636579813555456,14036365\n");
+  const std::string e = ErrorOf(root);
+  EXPECT_NE(e.find("cam0/data.csv:3: image '14036365' does not exist"), std::string::npos) << e;
+  Write(root / "mav0/cam0/data.csv", "#timestamp [ns],filename\n1403636579763555584,1403636579763555584.png\n14036\n");
+  EXPECT_NE(ErrorOf(root).find("cam0/data.csv:3: expected at least 2 fields, got 1"), std::string::npos) << ErrorOf(root);
+}
+
+TEST(EurocReader, ImuThatDoesNotCoverTheImagesIsReported) {
+  const fs::path root = MakeTree("imu_short");  // IMU ends at the first image; the second is 50 ms later
+  const EurocDataset short_imu = EurocDataset::Open(root.string());
+  EXPECT_NE(short_imu.imu_coverage_issue().find("imu0/data.csv: IMU samples cover"), std::string::npos)
+      << short_imu.imu_coverage_issue();
+  Write(root / "mav0/imu0/data.csv",
+        "#t,wx,wy,wz,ax,ay,az\n1403636579758555392,0,0,0,0,0,9.8\n1403636579813555456,0,0,0,0,0,9.8\n");
+  EXPECT_EQ(EurocDataset::Open(root.string()).imu_coverage_issue(), "") << "covering IMU";
 }
 
 }  // namespace
