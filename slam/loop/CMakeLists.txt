@@ -1,2 +1,3 @@
 regolith_module(regolith_slam_loop DEPS regolith_slam_submap regolith_slam_backend)
 add_subdirectory(match3d)
+add_subdirectory(bow)

@@ -1,1 +1,2 @@
 regolith_test(test_slam_loop LABEL unit DEPS regolith_slam_loop)
+add_subdirectory(bow)

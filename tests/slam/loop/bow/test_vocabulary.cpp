@@ -1,0 +1,121 @@
+// Issue 8, vocabulary: deterministic training, words by descent, the L1 score, the database.
+#include <gtest/gtest.h>
+
+#include "slam/loop/bow/database.h"
+#include "slam/loop/bow/trainer.h"
+#include "tests/slam/loop/bow/random_descriptors.h"
+
+namespace regolith::slam::bow {
+namespace {
+
+Vocabulary Train(uint64_t seed, int k = 5, int levels = 3) {
+  TrainerConfig config;
+  config.k = k;
+  config.levels = levels;
+  config.seed = seed;
+  return TrainVocabulary(testing::ClusteredImages(40, 100, 300, 17), config);
+}
+
+void ExpectSameTable(const Vocabulary& a, const Vocabulary& b) {
+  ASSERT_EQ(a.NumNodes(), b.NumNodes());
+  for (size_t i = 0; i < a.NumNodes(); ++i) {
+    EXPECT_EQ(a.nodes()[i].parent, b.nodes()[i].parent) << "node " << i;
+    EXPECT_EQ(a.nodes()[i].is_leaf, b.nodes()[i].is_leaf) << "node " << i;
+    EXPECT_EQ(a.nodes()[i].weight, b.nodes()[i].weight) << "node " << i;
+    EXPECT_EQ(a.nodes()[i].descriptor, b.nodes()[i].descriptor) << "node " << i;
+  }
+}
+
+TEST(BowTraining, IsDeterministicForASeed) {
+  const Vocabulary a = Train(3), b = Train(3), c = Train(4);
+  ExpectSameTable(a, b);
+  bool differs = a.NumNodes() != c.NumNodes();
+  for (size_t i = 0; !differs && i < a.NumNodes(); ++i) differs = a.nodes()[i].descriptor != c.nodes()[i].descriptor;
+  EXPECT_TRUE(differs) << "another seed must give another tree";
+  EXPECT_EQ(a.k(), 5);
+  EXPECT_EQ(a.levels(), 3);
+  EXPECT_GT(a.NumWords(), 100u) << "300 clusters over 5^3 = 125 possible leaves";
+  EXPECT_LE(a.NumWords(), 125u);
+}
+
+// The reference descent: at every node, the child with the smallest Hamming distance (first on ties).
+uint32_t DescendByHand(const Vocabulary& v, const Descriptor& d) {
+  uint32_t node = 0;
+  while (!v.nodes()[node].is_leaf) {
+    int best = 1 << 30;
+    uint32_t next = 0;
+    for (uint32_t c = 1; c < v.NumNodes(); ++c) {
+      if (v.nodes()[c].parent != node || c == node) continue;
+      const int distance = Hamming(d, v.nodes()[c].descriptor);
+      if (distance < best) best = distance, next = c;
+    }
+    node = next;
+  }
+  return node;
+}
+
+TEST(BowTraining, WordIsTheLeafReachedByDescendingTheTree) {
+  const Vocabulary v = Train(3);
+  const auto queries = testing::ClusteredImages(2, 200, 300, 99);
+  for (const auto& image : queries) {
+    for (const Descriptor& d : image) {
+      const uint32_t leaf = DescendByHand(v, d);
+      EXPECT_EQ(v.WordNode(v.WordOf(d)), leaf);
+      uint32_t at_level = 0;
+      v.WordOf(d, 1, &at_level);
+      uint32_t ancestor = leaf;
+      while (v.NodeLevel(ancestor) > 1) ancestor = v.nodes()[ancestor].parent;
+      EXPECT_EQ(at_level, ancestor) << "the direct-index node is the leaf's level-1 ancestor";
+    }
+  }
+}
+
+TEST(BowTraining, CentroidsAreMajorityBits) {
+  const Descriptor a{0b1011, 0, 0, ~0ull}, b{0b0011, 0, 1, ~0ull}, c{0b0001, 0, 1, 0};
+  const Descriptor m = MajorityBits({&a, &b, &c});
+  EXPECT_EQ(m[0], 0b0011u);
+  EXPECT_EQ(m[2], 1u);
+  EXPECT_EQ(m[3], ~0ull);
+}
+
+TEST(BowScore, SelfIsOneDisjointIsZeroAndPartialAsDefined) {
+  const Vocabulary v = Train(3);
+  const auto images = testing::ClusteredImages(2, 300, 300, 5);
+  const BowVector a = v.Transform(images[0]);
+  EXPECT_NEAR(L1Score(a, a), 1.0, 1e-12);
+  const BowVector x{{1, 0.5}, {2, 0.5}}, y{{3, 0.25}, {4, 0.75}}, z{{1, 0.5}, {3, 0.5}};
+  EXPECT_EQ(L1Score(x, y), 0.0);
+  EXPECT_NEAR(L1Score(x, z), 1.0 - 0.5 * (0.0 + 0.5 + 0.5), 1e-12);
+  EXPECT_NEAR(L1Score(x, BowVector{{1, 2.0}, {2, 2.0}}), 1.0, 1e-12) << "scores compare L1-normalised vectors";
+  double sum = 0.0;
+  for (const auto& e : a) sum += e.second;
+  EXPECT_NEAR(sum, 1.0, 1e-12) << "Transform L1-normalises";
+}
+
+TEST(BowDatabase, InvertedIndexQueryEqualsTheDirectScoreBestFirst) {
+  auto v = std::make_shared<Vocabulary>(Train(3));
+  Database db(v, 1);
+  const auto images = testing::ClusteredImages(30, 200, 300, 8);
+  for (const auto& image : images) db.Add(image);
+  const BowVector q = v->Transform(images[7]);
+  const auto results = db.Query(q, 5);
+  ASSERT_EQ(results.size(), 5u);
+  EXPECT_EQ(results[0].entry, 7u);
+  EXPECT_NEAR(results[0].score, 1.0, 1e-9);
+  for (size_t i = 0; i < results.size(); ++i) {
+    EXPECT_NEAR(results[i].score, L1Score(q, db.Vector(results[i].entry)), 1e-9) << "result " << i;
+    if (i > 0) {
+      EXPECT_GE(results[i - 1].score, results[i].score);
+    }
+  }
+  // The direct index groups every feature under its level-1 node.
+  size_t features = 0;
+  for (const auto& [node, list] : db.Direct(7)) {
+    EXPECT_EQ(v->NodeLevel(node), 1);
+    features += list.size();
+  }
+  EXPECT_EQ(features, images[7].size());
+}
+
+}  // namespace
+}  // namespace regolith::slam::bow

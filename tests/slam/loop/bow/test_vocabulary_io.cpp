@@ -1,0 +1,137 @@
+// Issue 8, formats: DBoW2 text round trip is exact, binary and text agree, and truncated or
+// corrupt files are one clear error naming the file.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "slam/loop/bow/trainer.h"
+#include "slam/loop/bow/vocabulary_io.h"
+#include "tests/slam/loop/bow/random_descriptors.h"
+
+namespace regolith::slam::bow {
+namespace {
+
+namespace fs = std::filesystem;
+
+class VocabularyIo : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("regolith_vocab_io_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    TrainerConfig config;
+    config.k = 6;
+    config.levels = 3;
+    images_ = testing::ClusteredImages(20, 100, 200, 31);
+    vocabulary_ = std::make_unique<Vocabulary>(TrainVocabulary(images_, config));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+  static std::string Slurp(const std::string& path) {
+    std::ifstream is(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(is), std::istreambuf_iterator<char>()};
+  }
+  static void Write(const std::string& path, const std::string& bytes) {
+    std::ofstream(path, std::ios::binary) << bytes;
+  }
+  // The error message of loading `path`; fails the test if it loads.
+  static std::string LoadError(const std::string& path) {
+    try {
+      LoadVocabulary(path);
+    } catch (const VocabularyError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << path << " loaded";
+    return "";
+  }
+  fs::path dir_;
+  std::vector<std::vector<Descriptor>> images_;
+  std::unique_ptr<Vocabulary> vocabulary_;
+};
+
+void ExpectSameTable(const Vocabulary& a, const Vocabulary& b) {
+  ASSERT_EQ(a.NumNodes(), b.NumNodes());
+  EXPECT_EQ(a.k(), b.k());
+  EXPECT_EQ(a.levels(), b.levels());
+  EXPECT_EQ(a.weighting(), b.weighting());
+  for (size_t i = 1; i < a.NumNodes(); ++i) {
+    EXPECT_EQ(a.nodes()[i].parent, b.nodes()[i].parent) << "node " << i;
+    EXPECT_EQ(a.nodes()[i].is_leaf, b.nodes()[i].is_leaf) << "node " << i;
+    EXPECT_EQ(a.nodes()[i].weight, b.nodes()[i].weight) << "node " << i;
+    EXPECT_EQ(a.nodes()[i].descriptor, b.nodes()[i].descriptor) << "node " << i;
+  }
+}
+
+TEST_F(VocabularyIo, TextWriteReadRoundTripIsExact) {
+  SaveTextVocabulary(*vocabulary_, Path("v.txt"));
+  const Vocabulary back = LoadTextVocabulary(Path("v.txt"));
+  ExpectSameTable(*vocabulary_, back);
+  SaveTextVocabulary(back, Path("again.txt"));
+  EXPECT_EQ(Slurp(Path("v.txt")), Slurp(Path("again.txt")));
+}
+
+TEST_F(VocabularyIo, BinaryAndTextGiveTheSameWordsAndWeights) {
+  SaveVocabulary(*vocabulary_, Path("v.bin"));
+  SaveVocabulary(*vocabulary_, Path("v.txt"));
+  const Vocabulary binary = LoadVocabulary(Path("v.bin")), text = LoadVocabulary(Path("v.txt"));
+  ExpectSameTable(binary, text);
+  for (const auto& image : images_) EXPECT_EQ(binary.Transform(image), text.Transform(image));
+}
+
+TEST_F(VocabularyIo, ReadsTheDbow2HeaderAndNodeLines) {
+  // ORBvoc.txt layout: "k L scoring weighting", then "parent is_leaf d0..d31 weight".
+  std::string text = "2 1  0 0\n";
+  for (int leaf = 0; leaf < 2; ++leaf) {
+    text += "0 1";
+    for (int b = 0; b < 32; ++b) text += " " + std::to_string(leaf ? 255 : 0);
+    text += leaf ? " 0.75\n" : " 0.25\n";
+  }
+  Write(Path("orb.txt"), text);
+  const Vocabulary v = LoadVocabulary(Path("orb.txt"));
+  EXPECT_EQ(v.NumWords(), 2u);
+  EXPECT_EQ(v.weighting(), Weighting::kTfIdf);
+  EXPECT_EQ(v.WordOf(Descriptor{~0ull, ~0ull, ~0ull, 1}), 1u);
+  EXPECT_FLOAT_EQ(v.nodes()[v.WordNode(1)].weight, 0.75f);
+}
+
+TEST_F(VocabularyIo, CorruptFilesAreOneClearErrorNamingTheFile) {
+  SaveVocabulary(*vocabulary_, Path("v.bin"));
+  SaveVocabulary(*vocabulary_, Path("v.txt"));
+  const std::string binary = Slurp(Path("v.bin")), text = Slurp(Path("v.txt"));
+  struct Case {
+    std::string name, bytes, expect;
+  };
+  std::string bad_magic = binary;
+  bad_magic[0] = 'X';
+  std::string too_many = binary;  // header node count beyond what k = 6, L = 3 allows
+  const uint64_t huge = 1000000;
+  std::memcpy(&too_many[28], &huge, sizeof(huge));
+  std::string short_line = text;  // the first node line loses its weight
+  const size_t eol = short_line.find('\n', short_line.find('\n') + 1);
+  short_line.erase(short_line.rfind(' ', eol), eol - short_line.rfind(' ', eol));
+  const std::vector<Case> cases{
+      {"magic.bin", bad_magic, "wrong magic"},
+      {"truncated.bin", binary.substr(0, binary.size() / 2), "truncated"},
+      {"header.bin", binary.substr(0, 20), "truncated"},
+      {"count.bin", too_many, "does not fit k = 6, L = 3"},
+      {"trailing.bin", binary + "x", "bytes after"},
+      {"truncated.txt", text.substr(0, text.size() / 2), "expected 35 values"},
+      {"cut_at_line.txt", text.substr(0, text.rfind('\n', text.size() / 2) + 1), "not a leaf"},
+      {"short_line.txt", short_line, "line 2: expected 35 values"},
+      {"header.txt", "10 6\n", "line 1"},
+      {"too_many.txt", "2 1 0 0\n" + text.substr(text.find('\n') + 1), "more nodes than k = 2, L = 1"},
+      {"scoring.txt", "6 3 2 0\n" + text.substr(text.find('\n') + 1), "scoring code 2"},
+  };
+  for (const Case& c : cases) {
+    Write(Path(c.name), c.bytes);
+    const std::string error = LoadError(Path(c.name));
+    EXPECT_EQ(error.rfind(Path(c.name) + ": ", 0), 0u) << c.name << ": " << error;
+    EXPECT_NE(error.find(c.expect), std::string::npos) << c.name << ": " << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << c.name << ": one line";
+  }
+  EXPECT_NE(LoadError(Path("missing.bin")).find("cannot open"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace regolith::slam::bow
