@@ -52,6 +52,15 @@ void WriteEurocGroundTruthCsv(const std::string& path, const std::vector<GroundT
   CloseOrThrow(out, path);
 }
 
+std::string SecondsText(int64_t t_ns) {
+  // The magnitude as unsigned, so that INT64_MIN does not overflow on negation.
+  const uint64_t mag = t_ns < 0 ? uint64_t{0} - static_cast<uint64_t>(t_ns) : static_cast<uint64_t>(t_ns);
+  char text[32];
+  std::snprintf(text, sizeof(text), "%s%llu.%09llu", t_ns < 0 ? "-" : "",
+                static_cast<unsigned long long>(mag / 1000000000u), static_cast<unsigned long long>(mag % 1000000000u));
+  return text;
+}
+
 void WriteTumTrajectory(const std::string& path, const std::vector<int64_t>& t_ns,
                         const std::vector<Eigen::Isometry3d>& T_world_body) {
   if (t_ns.size() != T_world_body.size()) {
@@ -60,14 +69,10 @@ void WriteTumTrajectory(const std::string& path, const std::vector<int64_t>& t_n
   }
   std::ofstream out = OpenOrThrow(path);
   out << "# timestamp[s] tx ty tz qx qy qz qw\n";
-  char time[32];
   for (size_t i = 0; i < t_ns.size(); ++i) {
-    // Seconds with 9 decimals keep the nanosecond stamp exact.
-    std::snprintf(time, sizeof(time), "%lld.%09lld", static_cast<long long>(t_ns[i] / 1000000000),
-                  static_cast<long long>(t_ns[i] % 1000000000));
     const Eigen::Vector3d p = T_world_body[i].translation();
     const Eigen::Quaterniond q(T_world_body[i].rotation());
-    out << time;
+    out << SecondsText(t_ns[i]);
     for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) out << ' ' << FormatExact(v);
     out << '\n';
   }

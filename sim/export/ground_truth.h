@@ -21,6 +21,10 @@ void WriteEurocGroundTruthCsv(const std::string& path, const std::vector<GroundT
 void WriteTumTrajectory(const std::string& path, const std::vector<int64_t>& t_ns,
                         const std::vector<Eigen::Isometry3d>& T_world_body);
 
+/// Seconds "S.NNNNNNNNN" written from the integer nanoseconds (never through a double), with a
+/// leading '-' for negative stamps: -5 -> "-0.000000005" (TUM and KITTI times.txt).
+std::string SecondsText(int64_t t_ns);
+
 /// Shortest "%.*g" text that reads back to the same double (lossless CSV values).
 std::string FormatExact(double v);
 

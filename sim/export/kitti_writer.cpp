@@ -1,5 +1,7 @@
 #include "sim/export/kitti_writer.h"
 
+#include "sim/export/ground_truth.h"
+
 #include <opencv2/imgcodecs.hpp>
 #include <cstdio>
 #include <filesystem>
@@ -100,11 +102,9 @@ void KittiWriter::LinkStereoFrame(int64_t t_ns, const std::string& left_png,
 
 void KittiWriter::AppendTimeAndPose(int64_t t_ns, const Eigen::Isometry3d& T_world_left) {
   if (index_ == 0) T_first_world_ = T_world_left.inverse();
-  char time[32];
-  // Fixed seconds with 9 decimals: the nanosecond stamp (KITTI's own "%e" form keeps 7 digits,
-  // 0.1 ms steps after 100 s); text readers (>> double, std::stod) take both forms.
-  std::snprintf(time, sizeof(time), "%.9f", static_cast<double>(t_ns) * 1e-9);
-  times_ << time << '\n';
+  // Fixed seconds with 9 decimals from the integer nanoseconds (KITTI's own "%e" form keeps 7
+  // digits, and a double holds only ~0.2 us at epoch scale); text readers take both forms.
+  times_ << SecondsText(t_ns) << '\n';
   poses_ << Row12((T_first_world_ * T_world_left).matrix().topRows<3>()) << '\n';
   times_.flush();
   poses_.flush();

@@ -1,5 +1,7 @@
 #include "sim/export/orbslam_settings.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "sim/export/ground_truth.h"
@@ -17,6 +19,18 @@ std::string OpenCvMatrix(const std::string& name, const Eigen::Isometry3d& T) {
 
 }  // namespace
 
+std::string OrbSlam3FpsLine(double camera_rate_hz) {
+  // ORB-SLAM3 reads Camera.fps with `(int)node` after checking isInt(): 7.5 aborts it.
+  const long long fps = std::max(1LL, std::llround(camera_rate_hz));
+  std::ostringstream s;
+  s << "Camera.fps: " << fps << "\n";
+  if (static_cast<double>(fps) != camera_rate_hz) {
+    s << "# the camera runs at " << FormatExact(camera_rate_hz)
+      << " Hz; ORB-SLAM3 reads Camera.fps as an integer, so it is rounded\n";
+  }
+  return s.str();
+}
+
 std::string OrbSlam3SettingsText(const StereoRigConfig& rig, double camera_rate_hz, const ImuConfig& imu) {
   const PinholeCamera k = rig.Camera();
   std::ostringstream s;
@@ -30,7 +44,7 @@ std::string OrbSlam3SettingsText(const StereoRigConfig& rig, double camera_rate_
       << cam << ".p1: " << FormatExact(k.p1) << "\n" << cam << ".p2: " << FormatExact(k.p2) << "\n";
   }
   s << "Camera.width: " << k.width << "\nCamera.height: " << k.height << "\n"
-    << "Camera.fps: " << FormatExact(camera_rate_hz) << "\nCamera.RGB: 0\n"
+    << OrbSlam3FpsLine(camera_rate_hz) << "Camera.RGB: 0\n"
     << "Stereo.ThDepth: 60.0\n"
     // T_c1_c2 maps right-camera points into the left camera.
     << OpenCvMatrix("Stereo.T_c1_c2", rig.T_right_left().inverse())

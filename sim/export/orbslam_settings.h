@@ -9,6 +9,9 @@
 
 namespace regolith::sim {
 
+/// "Camera.fps: N\n" with N the rate rounded to an integer (ORB-SLAM3 reads an int and aborts on
+/// 7.5), plus a comment line giving the true rate when it is not a whole number of Hz.
+std::string OrbSlam3FpsLine(double camera_rate_hz);
 std::string OrbSlam3SettingsText(const StereoRigConfig& rig, double camera_rate_hz, const ImuConfig& imu);
 
 }  // namespace regolith::sim

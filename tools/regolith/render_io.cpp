@@ -10,7 +10,7 @@
 #include <stdexcept>
 
 #include "sim/motion/trajectory.h"
-#include "sim/render/exr_io.h"
+#include "sim/export/depth_exr.h"
 
 namespace regolith::tools {
 
@@ -82,7 +82,7 @@ void WriteStereoPair(const std::string& dir, const sim::StereoPair& pair, const 
   WritePng(out / "left.png", pair.left.image);
   WritePng(out / "right.png", pair.right.image);
   WritePng(out / "semantic.png", pair.left.semantic);  // raw ids: 0 sky, 1 ground, 2 rock, 3 wall
-  sim::WriteExrFloat((out / "depth.exr").string(), pair.left.depth, "Z");
+  sim::WriteDepthExr((out / "depth.exr").string(), pair.left.depth);  // the dataset's depth format
   WritePng(out / "preview.png", MakePreview(pair));
   const sim::PinholeCamera cam = rig.Camera();
   const std::filesystem::path yaml = out / "camera.yaml";

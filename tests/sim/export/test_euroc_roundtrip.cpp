@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "sim/export/depth_exr.h"
@@ -171,6 +173,17 @@ TEST(OrbSlam3Settings, OpenCvReadsTheRigAndImu) {
   EXPECT_NEAR(T_b_c1.at<float>(2, 3), rig.T_body_left().translation().z(), 1e-6);
   EXPECT_DOUBLE_EQ(static_cast<double>(fs["IMU.NoiseGyro"]), imu.gyro_noise_density);
   EXPECT_DOUBLE_EQ(static_cast<double>(fs["IMU.Frequency"]), imu.rate_hz);
+}
+
+TEST(OrbSlam3Settings, CameraFpsIsAnIntegerEvenForAFractionalRate) {
+  const StereoRigConfig rig = SmallRig();
+  for (double rate : {7.5, 10.0, 0.4}) {
+    cv::FileStorage fs(OrbSlam3SettingsText(rig, rate, ImuConfig{}), cv::FileStorage::READ | cv::FileStorage::MEMORY);
+    ASSERT_TRUE(fs.isOpened()) << rate;
+    EXPECT_TRUE(fs["Camera.fps"].isInt()) << rate << " Hz: ORB-SLAM3 aborts unless Camera.fps is an integer";
+    EXPECT_EQ(static_cast<int>(fs["Camera.fps"]), std::max(1, static_cast<int>(std::lround(rate)))) << rate;
+  }
+  EXPECT_NE(OrbSlam3SettingsText(rig, 7.5, ImuConfig{}).find("7.5 Hz"), std::string::npos) << "the true rate is stated";
 }
 
 TEST(DepthExr, RoundTripIsExact) {
