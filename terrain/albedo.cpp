@@ -25,7 +25,7 @@ uint32_t LayerSeed(uint64_t seed, uint32_t layer) {
 #if defined(__SSE4_1__)
 /// The two pebble layers at once, p0 + 0.7·p1, bit-identical to the scalar sum (the
 /// same operations lane by lane); lanes 2 and 3 are unused.
-float PebbleLayers(float x, float y, float inv_cell, float density, const uint32_t seeds[2]) {
+float PebbleLayers(float x, float y, float inv_cell, float density, const uint32_t seeds[2], float w0, float w1) {
   const __m128 inv = _mm_setr_ps(inv_cell, 2.5f * inv_cell, inv_cell, inv_cell);
   const __m128 u = _mm_mul_ps(_mm_set1_ps(x), inv), v = _mm_mul_ps(_mm_set1_ps(y), inv);
   const __m128 fu = _mm_floor_ps(u), fv = _mm_floor_ps(v);
@@ -46,7 +46,7 @@ float PebbleLayers(float x, float y, float inv_cell, float density, const uint32
   const __m128 offset = _mm_sub_ps(_mm_mul_ps(_mm_cvtepi32_ps(_mm_srli_epi32(g, 24)), _mm_set1_ps(2.0f / 255.0f)), _mm_set1_ps(1.0f));
   alignas(16) float p[4];
   _mm_store_ps(p, _mm_and_ps(offset, inside));
-  return p[0] + 0.7f * p[1];
+  return w0 * p[0] + (0.7f * w1) * p[1];
 }
 #else
 float Pebble(float x, float y, float inv_cell, float density, uint32_t seed) {
@@ -64,10 +64,17 @@ float Pebble(float x, float y, float inv_cell, float density, uint32_t seed) {
   return offset * static_cast<float>(inside);  // -0 outside a dark pebble: the same albedo as +0
 }
 
-float PebbleLayers(float x, float y, float inv_cell, float density, const uint32_t seeds[2]) {
-  return Pebble(x, y, inv_cell, density, seeds[0]) + 0.7f * Pebble(x, y, 2.5f * inv_cell, density, seeds[1]);
+float PebbleLayers(float x, float y, float inv_cell, float density, const uint32_t seeds[2], float w0, float w1) {
+  return w0 * Pebble(x, y, inv_cell, density, seeds[0]) + (0.7f * w1) * Pebble(x, y, 2.5f * inv_cell, density, seeds[1]);
 }
 #endif
+
+/// Weight of a layer of the given wavelength sampled footprint_m apart: 1 from three samples per
+/// wavelength up, fading to 0 at two (Nyquist). footprint 0 keeps every layer (weight exactly 1).
+inline float BandWeight(float wavelength_m, float footprint_m) {
+  if (!(footprint_m > 0.0f)) return 1.0f;
+  return std::clamp(wavelength_m / footprint_m - 2.0f, 0.0f, 1.0f);
+}
 
 }  // namespace
 
@@ -117,29 +124,43 @@ AlbedoField::AlbedoField(const AlbedoConfig& config, uint64_t seed) : config_(co
   }
 }
 
-float AlbedoField::At(const Eigen::Vector3f& p_world) const {
+float AlbedoField::At(const Eigen::Vector3f& p_world, float footprint_m) const {
   const float x = p_world.x(), y = p_world.y();
+  const noise::Lanes4* lanes = lanes_;
+  noise::Lanes4 faded[kMaxLaneGroups];
+  if (footprint_m > 0.0f) {  // the same lanes with weights scaled by their band weight
+    for (int g = 0; g < lane_groups_; ++g) {
+      faded[g] = lanes_[g];
+      for (int l = 0; l < 4; ++l)
+        if (faded[g].freq[l] > 0.0f) faded[g].weight[l] *= BandWeight(1.0f / faded[g].freq[l], footprint_m);
+    }
+    lanes = faded;
+  }
   float variation = 0.0f;
   if (avx2_ && lane_groups_ > 1) {  // bit-identical to the SSE passes below
-    variation = noise::GradientSumGroupsAvx2(x, y, lanes_, lane_groups_);
+    variation = noise::GradientSumGroupsAvx2(x, y, lanes, lane_groups_);
   } else {
-    for (int g = 0; g < lane_groups_; ++g) variation += noise::GradientSum4(x, y, lanes_[g]);
+    for (int g = 0; g < lane_groups_; ++g) variation += noise::GradientSum4(x, y, lanes[g]);
   }
   const float density = static_cast<float>(config_.pebble_density);
-  const float pebble = PebbleLayers(x, y, inv_pebble_, density, layer_seed_ + 4);
+  const float cell = static_cast<float>(config_.pebble_scale_m);
+  const float pebble = PebbleLayers(x, y, inv_pebble_, density, layer_seed_ + 4, BandWeight(cell, footprint_m),
+                                    BandWeight(cell / 2.5f, footprint_m));
   const float albedo = static_cast<float>(config_.mean) * (1.0f + variation) *
                        (1.0f + static_cast<float>(config_.pebble_contrast) * pebble);
   return std::clamp(albedo, 0.01f, 1.0f);
 }
 
-float AlbedoField::RockAt(const Eigen::Vector3f& p_world, float rock_mean) const {
+float AlbedoField::RockAt(const Eigen::Vector3f& p_world, float rock_mean, float footprint_m) const {
   // Two skewed planar projections, so vertical faces are textured as well as tops.
   const float x = p_world.x(), y = p_world.y(), z = p_world.z();
   const float f = inv_rock_;
   const uint32_t s = layer_seed_[6];
-  const float a = noise::Gradient2((x + 0.8f * z) * f, (y - 0.6f * z) * f, s) +
-                  0.5f * noise::Gradient2((y + 0.7f * z) * 2.0f * f, (x + 0.5f * z) * 2.0f * f, s + 1);
-  const float grain = noise::Value2((x + z) * inv_speckle_, (y - z) * inv_speckle_, s + 2);
+  const float lambda = static_cast<float>(config_.rock_scale_m), speckle = static_cast<float>(config_.speckle_scale_m);
+  const float a = BandWeight(lambda, footprint_m) * noise::Gradient2((x + 0.8f * z) * f, (y - 0.6f * z) * f, s) +
+                  (0.5f * BandWeight(0.5f * lambda, footprint_m)) *
+                      noise::Gradient2((y + 0.7f * z) * 2.0f * f, (x + 0.5f * z) * 2.0f * f, s + 1);
+  const float grain = BandWeight(speckle, footprint_m) * noise::Value2((x + z) * inv_speckle_, (y - z) * inv_speckle_, s + 2);
   const float t = 1.0f + static_cast<float>(config_.rock_contrast) * (1.6f * a + 0.5f * grain);
   return std::clamp(rock_mean * t, 0.01f, 1.0f);
 }

@@ -27,10 +27,12 @@ class AlbedoField {
  public:
   AlbedoField() = default;
   AlbedoField(const AlbedoConfig& config, uint64_t seed);
-  /// Ground albedo at world point p [m]; in [0.01, 1].
-  float At(const Eigen::Vector3f& p_world) const;
-  /// Albedo of a rock surface point given the rock's own mean albedo.
-  float RockAt(const Eigen::Vector3f& p_world, float rock_mean) const;
+  /// Ground albedo at world point p [m]; in [0.01, 1]. Band-limited to a sample spacing of
+  /// footprint_m on the surface: a layer's weight fades from 1 at a wavelength (pebble cell) of
+  /// three footprints to 0 at two, so detail finer than the pixel cannot alias (0 = all detail).
+  float At(const Eigen::Vector3f& p_world, float footprint_m = 0.0f) const;
+  /// Albedo of a rock surface point given the rock's own mean albedo, band-limited as At().
+  float RockAt(const Eigen::Vector3f& p_world, float rock_mean, float footprint_m = 0.0f) const;
   const AlbedoConfig& config() const { return config_; }
 
  private:

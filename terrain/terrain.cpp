@@ -32,24 +32,13 @@ class Checker {
   std::string message_;
 };
 
-// Smallest fBm wavelength: three grid cells, below which the octaves would only alias.
-int FbmOctaves(const TerrainConfig& c) {
-  return std::max(1, static_cast<int>(std::ceil(std::log2(c.relief_wavelength_m / (3.0 * c.resolution_m)))));
-}
-
-void FillFbm(const TerrainConfig& c, Heightfield* h) {
-  const int octaves = FbmOctaves(c);
-  const float gain = static_cast<float>(c.roughness);
-  double variance = 0.0;  // of the octave sum, in units of one octave's variance
-  for (int i = 0; i < octaves; ++i) variance += std::pow(c.roughness, 2.0 * i);
-  const float scale = static_cast<float>(c.relief_m / (noise::Gradient2StdDev() * std::sqrt(variance)));
-  const uint32_t seed = static_cast<uint32_t>(Rng(c.seed, "terrain.fbm").Next());
-  const float wavelength = static_cast<float>(c.relief_wavelength_m);
+// The octaves down to three grid cells (MakeFbmRelief); the finer ones are the micro-relief.
+void FillFbm(const FbmRelief& f, Heightfield* h) {
   tbb::parallel_for(0, h->ny, [&](int iy) {
     const float y = static_cast<float>(h->origin_y_m + iy * h->resolution_m);
     for (int ix = 0; ix < h->nx; ++ix) {
       const float x = static_cast<float>(h->origin_x_m + ix * h->resolution_m);
-      h->At(ix, iy) = scale * noise::Fbm2(x, y, wavelength, octaves, gain, seed);
+      h->At(ix, iy) = f.scale_m * noise::Fbm2(x, y, f.wavelength_m, f.grid_octaves, f.gain, f.seed);
     }
   });
 }
@@ -132,7 +121,9 @@ Terrain Generate(const TerrainConfig& config) {
   t.height.resolution_m = config.resolution_m;
   t.height.origin_x_m = t.height.origin_y_m = -0.5 * (n - 1) * config.resolution_m;
   t.height.z.assign(static_cast<size_t>(n) * n, 0.0f);
-  FillFbm(config, &t.height);
+  const FbmRelief fbm = MakeFbmRelief(config);
+  FillFbm(fbm, &t.height);
+  t.micro_relief = MicroRelief(fbm);
   const double lo = t.height.origin_x_m, hi = lo + t.height.SizeX();
   t.craters = SampleCraters(config.craters, lo, lo, hi, hi, config.seed);
   ApplyCraters(t.craters, config.craters, &t.height);

@@ -9,6 +9,7 @@
 #include "terrain/albedo.h"
 #include "terrain/heightfield.h"
 #include "terrain/mesh.h"
+#include "terrain/micro_relief.h"
 
 namespace regolith::terrain {
 
@@ -87,6 +88,7 @@ struct Terrain {
   std::vector<RockInstance> rocks;
   Mesh walls;                          ///< static extra geometry (lab walls), world frame; may be empty
   AlbedoField albedo;
+  MicroRelief micro_relief;            ///< the fBm below the grid, as a bump; empty = none
   float wall_albedo = 0.6f;
 
   /// Height of the heightfield (not the rocks) under world (x, y) [m].

@@ -136,6 +136,8 @@ RayScene::RayScene(const terrain::Terrain& terrain) : impl_(std::make_unique<Imp
     impl_->SetGeom(id, terrain::SurfaceId::kWall, -1);
   }
   impl_->AttachRocks(terrain);
+  impl_->BuildRockNormals(terrain);
+  impl_->BuildGroundSlopes(hf);
   rtcCommitScene(impl_->root);
   impl_->ThrowOnError("build");
 }
@@ -184,8 +186,8 @@ void RayScene::Intersect16(const RayPacket16& rays, HitPacket16* hits, bool cohe
       hits->t[i] = kInf;
       hits->semantic[i] = 0;
       hits->rock[i] = -1;
-      hits->nx[i] = hits->ny[i] = 0.0f;
-      hits->nz[i] = 1.0f;
+      hits->nx[i] = hits->ny[i] = hits->sx[i] = hits->sy[i] = 0.0f;
+      hits->nz[i] = hits->sz[i] = 1.0f;
       continue;
     }
     const unsigned root_id = inst != RTC_INVALID_GEOMETRY_ID ? inst : geom;
@@ -194,10 +196,21 @@ void RayScene::Intersect16(const RayPacket16& rays, HitPacket16* hits, bool cohe
     if (rock >= 0) n = impl_->rock_normal_matrix[rock] * n;  // Ng is in the instance's object space
     n.normalize();
     if (n.x() * rays.dx[i] + n.y() * rays.dy[i] + n.z() * rays.dz[i] > 0.0f) n = -n;
-    hits->t[i] = rh.ray.tfar[i];
+    const float t = rh.ray.tfar[i];
+    Eigen::Vector3f s = n;
+    if (rock >= 0) {
+      s = impl_->RockNormal(rock, rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i]).normalized();
+    } else if (root_id == kGroundGeomId) {
+      s = impl_->GroundNormal(rays.ox[i] + t * rays.dx[i], rays.oy[i] + t * rays.dy[i]);
+    }
+    if (s.dot(n) < 0.0f) s = -s;  // on the side the ray came from, as n
+    hits->t[i] = t;
     hits->nx[i] = n.x();
     hits->ny[i] = n.y();
     hits->nz[i] = n.z();
+    hits->sx[i] = s.x();
+    hits->sy[i] = s.y();
+    hits->sz[i] = s.z();
     hits->rock[i] = rock;
     hits->semantic[i] = impl_->semantic_of_geom[root_id];
   }

@@ -22,10 +22,14 @@ struct alignas(64) RayPacket16 {
   int32_t valid[kPacketSize];                                ///< -1 active, 0 inactive
 };
 
-/// Closest hits of a RayPacket16.
+/// Closest hits of a RayPacket16. Both normals face the ray's origin.
 struct alignas(64) HitPacket16 {
   float t[kPacketSize];                                     ///< hit parameter; +inf = miss
   float nx[kPacketSize], ny[kPacketSize], nz[kPacketSize];  ///< unit geometric normal, world
+  /// Unit smooth shading normal, world: ground from the bilinear vertex normals of the
+  /// heightfield at the hit point, rocks from their vertex normals interpolated with the hit's
+  /// barycentrics (creases above 40° kept sharp), walls = the geometric normal.
+  float sx[kPacketSize], sy[kPacketSize], sz[kPacketSize];
   int32_t rock[kPacketSize];                                ///< index in Terrain::rocks, -1 = none
   uint8_t semantic[kPacketSize];                            ///< terrain::SurfaceId, 0 = nothing
 };

@@ -25,6 +25,14 @@ struct RayScene::Impl {
   std::vector<uint8_t> semantic_of_geom;  // root geomID -> terrain::SurfaceId
   std::vector<int32_t> rock_of_geom;      // root geomID -> rock index or -1
   std::vector<Eigen::Matrix3f> rock_normal_matrix;  // object -> world normals (inverse transpose)
+  std::vector<int32_t> rock_prototype;              // rock index -> prototype index
+  // Per prototype, per triangle corner (3·primID + k): the smooth object-space vertex normal.
+  std::vector<std::vector<Eigen::Vector3f>> corner_normals;
+  // Heightfield slope (dz/dx, dz/dy) per vertex from central differences, interleaved, and the
+  // grid it lives on; the ground's shading normal interpolates it bilinearly.
+  std::vector<float> ground_slope;
+  int grid_nx = 0, grid_ny = 0;
+  float grid_origin_x = 0.0f, grid_origin_y = 0.0f, grid_inv_res = 1.0f;
   int64_t ground_triangles = 0;
 
   ~Impl() {
@@ -45,6 +53,12 @@ struct RayScene::Impl {
     if (!errors.first.empty()) throw std::runtime_error(std::string("RayScene ") + stage + ": " + errors.first);
   }
   void AttachRocks(const terrain::Terrain& terrain);
+  void BuildGroundSlopes(const terrain::Heightfield& hf);
+  void BuildRockNormals(const terrain::Terrain& terrain);
+  /// Smooth shading normal of the ground at world (x, y) (bilinear in the vertex slopes).
+  Eigen::Vector3f GroundNormal(float x, float y) const;
+  /// Smooth world-space normal (not unit) of a rock's triangle at barycentrics (u, v).
+  Eigen::Vector3f RockNormal(int32_t rock, unsigned prim, float u, float v) const;
 };
 
 }  // namespace regolith::sim

@@ -57,18 +57,65 @@ void MakePrimary(const ViewShading& sh, const PinholeCamera& cam, const Eigen::M
   }
 }
 
-float AlbedoAt(const terrain::Terrain& terrain, uint8_t semantic, int32_t rock, const Eigen::Vector3f& p) {
+float AlbedoAt(const terrain::Terrain& terrain, uint8_t semantic, int32_t rock, const Eigen::Vector3f& p,
+               float footprint_m) {
   switch (static_cast<terrain::SurfaceId>(semantic)) {
-    case terrain::SurfaceId::kRock: return terrain.albedo.RockAt(p, terrain.rocks[rock].albedo);
+    case terrain::SurfaceId::kRock: return terrain.albedo.RockAt(p, terrain.rocks[rock].albedo, footprint_m);
     case terrain::SurfaceId::kWall: return terrain.wall_albedo;
-    default: return terrain.albedo.At(p);
+    default: return terrain.albedo.At(p, footprint_m);
   }
+}
+
+/// The shading frame of one hit: the macro normal (smooth, or the facet's for flat shading), the
+/// normal the BRDF sees (macro + micro-relief bump on the ground) and the albedo.
+struct SurfacePoint {
+  Eigen::Vector3f p, v, macro, n;
+  float albedo;
+};
+
+SurfacePoint Surface(const ViewShading& sh, const RayPacket16& rays, const HitPacket16& hits, int i,
+                     float footprint_per_depth) {
+  const Eigen::Vector3f d(rays.dx[i], rays.dy[i], rays.dz[i]);
+  SurfacePoint s;
+  const float d_norm = d.norm();
+  s.p = Eigen::Vector3f(rays.ox[i], rays.oy[i], rays.oz[i]) + hits.t[i] * d;
+  s.v = -d / d_norm;
+  if (!sh.smooth_shading) {
+    s.macro = s.n = Eigen::Vector3f(hits.nx[i], hits.ny[i], hits.nz[i]);
+    s.albedo = AlbedoAt(*sh.terrain, hits.semantic[i], hits.rock[i], s.p, 0.0f);
+    return s;
+  }
+  s.macro = s.n = Eigen::Vector3f(hits.sx[i], hits.sy[i], hits.sz[i]);
+  // Sample spacing on the surface: the pixel (over the supersampling) at this range, stretched
+  // by the view's foreshortening (geometric mean of the two footprint axes).
+  const float cos_e = s.macro.dot(s.v);
+  const float footprint = hits.t[i] * footprint_per_depth / d_norm / std::sqrt(std::max(cos_e, 0.05f));
+  s.albedo = AlbedoAt(*sh.terrain, hits.semantic[i], hits.rock[i], s.p, footprint);
+  if (hits.semantic[i] != static_cast<uint8_t>(terrain::SurfaceId::kGround) || sh.terrain->micro_relief.octaves() == 0)
+    return s;
+  const Eigen::Vector2f slope = sh.terrain->micro_relief.Slope(s.p.x(), s.p.y(), footprint);
+  const float iz = 1.0f / s.macro.z();  // macro = (-gx, -gy, 1)/k: add the bump's slope to g
+  s.n = Eigen::Vector3f(s.macro.x() * iz - slope.x(), s.macro.y() * iz - slope.y(), 1.0f).normalized();
+  // A bump may not turn the surface away from the viewer (it would shade as limb brightening).
+  const float floor_e = 0.5f * std::max(cos_e, 0.0f), e = s.n.dot(s.v);
+  if (e < floor_e) s.n = (s.n + (floor_e - e) * s.v).normalized();
+  return s;
+}
+
+/// Shadow-terminator term for a shading normal n tilted from the surface's macro normal m
+/// (Chiang, Li & Burley 2019): no light where m faces away from the sun, and n's extra light
+/// near m's terminator fades smoothly, so bumps and interpolated normals cannot leak light.
+inline float TerminatorTerm(const Eigen::Vector3f& m, const Eigen::Vector3f& n, const Eigen::Vector3f& l) {
+  const float cm = m.dot(l), cn = n.dot(l);
+  if (cm <= 0.0f) return 0.0f;
+  const float g = std::min(1.0f, cm / (cn * std::max(m.dot(n), 1e-3f)));
+  return g * (1.0f + g * (1.0f - g));  // -g³ + g² + g
 }
 
 /// Shades one packet of hits: BRDF · sun visibility + sky ambient. Ground visibility comes from
 /// the sun map when there is one; everything else casts one (jittered) shadow ray.
 void ShadePacket(const ViewShading& sh, const RayPacket16& rays, const HitPacket16& hits, const PacketPixels& px,
-                 int sample, float radiance[kPacketSize]) {
+                 int sample, float footprint_per_depth, float radiance[kPacketSize]) {
   alignas(64) RayPacket16 shadow;
   float direct[kPacketSize];
   bool any_ray = false;
@@ -86,18 +133,20 @@ void ShadePacket(const ViewShading& sh, const RayPacket16& rays, const HitPacket
       radiance[i] = sh.sky_ambient * kInvPi;  // uniform sky of irradiance sky_ambient · E_sun
       continue;
     }
-    const Eigen::Vector3f d(rays.dx[i], rays.dy[i], rays.dz[i]);
-    const Eigen::Vector3f p = Eigen::Vector3f(rays.ox[i], rays.oy[i], rays.oz[i]) + hits.t[i] * d;
-    const Eigen::Vector3f n(hits.nx[i], hits.ny[i], hits.nz[i]);
-    const Eigen::Vector3f v = -d.normalized();
-    const float albedo = AlbedoAt(*sh.terrain, hits.semantic[i], hits.rock[i], p);
-    const ShadeGeometry g{n.dot(l), n.dot(v), l.dot(v)};
+    const SurfacePoint s = Surface(sh, rays, hits, i, footprint_per_depth);
+    const ShadeGeometry g{s.n.dot(l), s.n.dot(s.v), l.dot(s.v)};
     // Sky: a Lambertian term with the view factor (1 + n_z)/2 of a uniform sky hemisphere.
-    radiance[i] = albedo * kInvPi * sh.sky_ambient * 0.5f * (1.0f + n.z());
+    radiance[i] = s.albedo * kInvPi * sh.sky_ambient * 0.5f * (1.0f + s.n.z());
     if (g.cos_i <= 0.0f) continue;  // attached shadow: no ray needed
-    direct[i] = sh.reflectance->Eval(albedo, g);
-    if (sh.sun_map && hits.semantic[i] == static_cast<uint8_t>(terrain::SurfaceId::kGround)) {
-      radiance[i] += direct[i] * sh.sun_map->At(p.x(), p.y());
+    direct[i] = sh.reflectance->Eval(s.albedo, g);
+    // The bump may not light what the smooth surface turns away from the sun. Cast shadows stay
+    // geometric: the sun map (sampled on the true vertices) or a shadow ray from the facet.
+    if (sh.smooth_shading) direct[i] *= TerminatorTerm(s.macro, s.n, l);
+    if (direct[i] <= 0.0f) continue;
+    const bool ground = hits.semantic[i] == static_cast<uint8_t>(terrain::SurfaceId::kGround);
+    const Eigen::Vector3f ng(hits.nx[i], hits.ny[i], hits.nz[i]);
+    if (sh.sun_map && ground) {
+      radiance[i] += direct[i] * sh.sun_map->At(s.p.x(), s.p.y());
       continue;
     }
     Eigen::Vector3f ld = l;
@@ -105,7 +154,7 @@ void ShadePacket(const ViewShading& sh, const RayPacket16& rays, const HitPacket
       const uint64_t h = HashCombine(sh.jitter_key, (static_cast<uint64_t>(px.v[i]) << 32 | px.u[i]) * 64 + sample);
       ld = JitterSunDirection(l, sh.sun_radius_rad, UnitFloat(h), UnitFloat(h << 24));
     }
-    const Eigen::Vector3f o = p + 1e-3f * n;  // 1 mm off the surface against self-intersection
+    const Eigen::Vector3f o = s.p + 1e-3f * ng;  // 1 mm off the facet against self-intersection
     shadow.ox[i] = o.x(); shadow.oy[i] = o.y(); shadow.oz[i] = o.z();
     shadow.dx[i] = ld.x(); shadow.dy[i] = ld.y(); shadow.dz[i] = ld.z();
     shadow.tnear[i] = 1e-4f;
@@ -134,6 +183,8 @@ void TraceTile(const ViewShading& sh, const PinholeCamera& cam, const Eigen::Mat
   const int n_total = static_cast<int>(sh.offsets.size());
   const bool centre_shaded = n_total == sh.shading_samples;  // odd n: sample 0 is the centre
   const float inv_n = 1.0f / static_cast<float>(sh.shading_samples);
+  // Footprint of one shading sample per metre of z-depth on the optical axis: 1 / (f · n).
+  const float footprint_per_depth = 1.0f / (static_cast<float>(cam.fx) * std::sqrt(static_cast<float>(sh.shading_samples)));
   alignas(64) RayPacket16 rays;
   alignas(64) HitPacket16 hits;
   for (int part = 0; part < packet_layout::kPacketsPerTile; ++part) {
@@ -146,7 +197,7 @@ void TraceTile(const ViewShading& sh, const PinholeCamera& cam, const Eigen::Mat
       if ((centre_shaded && s == 0) || s == sh.shading_samples) WriteTruth(rays, hits, px, out);
       if (s >= sh.shading_samples) continue;
       float radiance[kPacketSize];
-      ShadePacket(sh, rays, hits, px, s, radiance);
+      ShadePacket(sh, rays, hits, px, s, footprint_per_depth, radiance);
       for (int i = 0; i < kPacketSize; ++i) acc[i] += radiance[i];
     }
     for (int i = 0; i < kPacketSize; ++i)

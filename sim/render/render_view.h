@@ -39,6 +39,9 @@ struct ViewShading {
   float sun_radius_rad = 0.0f;                ///< > 0: jittered shadow rays (soft shadows)
   float sky_ambient = 0.0f;                   ///< sky irradiance / sun's [-]
   uint64_t jitter_key = 0;                    ///< seeds the sun-disc jitter
+  /// Smooth normals, micro-relief bump and band-limited albedo (issue 12); false = Embree's
+  /// facet normals and full-detail albedo, the look before (kept for A/B benches).
+  bool smooth_shading = true;
 };
 
 struct RadianceView {
