@@ -17,6 +17,7 @@
 #include "sim/export/orbslam_settings.h"
 #include "sim/motion/imu.h"
 #include "sim/motion/trajectory.h"
+#include "sim/render/exposure.h"
 #include "sim/render/renderer.h"
 #include "terrain/terrain.h"
 
@@ -43,6 +44,19 @@ void WriteTextFile(const std::string& path, const std::string& text) {
   out << text;
   out.close();
   if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+/// Body poses at kExposureSamples uniform times over an exposure centred on the frame time t_ns
+/// (the frame's stamp, pose, depth and semantics are those of mid-exposure).
+sim::FrameExposure ExposureAround(const sim::Trajectory& trajectory, int64_t t_ns, double exposure_s) {
+  constexpr int kExposureSamples = 5;  // the blur interpolates between them (motion_blur.h)
+  sim::FrameExposure e;
+  e.exposure_s = exposure_s;
+  for (int j = 0; j < kExposureSamples; ++j) {
+    const double offset_s = exposure_s * (static_cast<double>(j) / (kExposureSamples - 1) - 0.5);
+    e.T_world_body_during.push_back(trajectory.At(t_ns + std::llround(offset_s * 1e9)).T_world_body);
+  }
+  return e;
 }
 
 /// Every file and folder SimulateToDataset writes at the top of `out_dir`.
@@ -90,7 +104,7 @@ void WriteFrame(int64_t t_ns, const sim::StereoPair& pair, const FrameSinks& sin
   time->write_s += Since(t0);
   if (sinks.overlap) {
     t0 = Clock::now();
-    sinks.overlap->AddFrame(t_ns, pair.T_world_left, pair.left.depth);
+    sinks.overlap->AddFrame(t_ns, pair.T_world_left, pair.left.depth, pair.left.semantic);
     time->overlap_s += Since(t0);
   }
 }
@@ -123,7 +137,9 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   time.terrain_s = Since(t0);
 
   t0 = Clock::now();
-  const sim::Trajectory trajectory(s.path, terrain.height);
+  sim::PathConfig path = s.path;
+  path.vibration.seed = s.seed;  // the ride vibration's phases come from the scenario seed
+  const sim::Trajectory trajectory(path, terrain.height);
   const int frames = FrameCount(s, trajectory.duration_s(), options.max_frames);
   const int64_t end_ns = FrameTimeNs(s, frames - 1);
   std::vector<sim::ImuMeasurement> imu = sim::SimulateImu(trajectory, s.imu, s.seed);
@@ -161,11 +177,18 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
                    options.compute_overlap ? &overlap : nullptr};
   std::vector<int64_t> frame_t_ns;
   std::vector<Eigen::Isometry3d> frame_T_world_body;
+  sim::AutoExposure auto_exposure(s.render.sensor.exposure_time_constant_s);
   for (int k = 0; k < frames; ++k) {
     const int64_t t_ns = FrameTimeNs(s, k);
     const sim::BodyState body = trajectory.At(t_ns);
+    const sim::Lighting lighting = s.LightingAt(t_ns * 1e-9);
     t0 = Clock::now();
-    const sim::StereoPair pair = renderer.Render(body.T_world_body, s.LightingAt(t_ns * 1e-9), k);
+    if (auto_exposure.exposure_s() <= 0.0) {  // the camera ran before the sequence: settled AE
+      auto_exposure.Update(renderer.Render(body.T_world_body, lighting, k).metered_exposure_s, 0.0);
+    }
+    const sim::FrameExposure exposure = ExposureAround(trajectory, t_ns, auto_exposure.exposure_s());
+    const sim::StereoPair pair = renderer.Render(body.T_world_body, exposure, lighting, k);
+    auto_exposure.Update(pair.metered_exposure_s, 1.0 / s.camera_rate_hz);
     time.render_s += Since(t0);
     WriteFrame(t_ns, pair, sinks, &time);
     frame_t_ns.push_back(t_ns);

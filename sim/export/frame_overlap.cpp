@@ -48,6 +48,14 @@ float SampleDepth(const cv::Mat& grid, int stride, double u, double v, double to
   return static_cast<float>((1 - fy) * ((1 - fx) * d00 + fx * d01) + fy * ((1 - fx) * d10 + fx * d11));
 }
 
+/// Angle between the optical axes of two cameras projected onto the world ground plane [rad];
+/// an axis looking straight down has no heading and gives 0.
+double HeadingDifference(const Eigen::Isometry3d& T_world_a, const Eigen::Isometry3d& T_world_b) {
+  const Eigen::Vector3d za = T_world_a.linear().col(2), zb = T_world_b.linear().col(2);
+  if (za.head<2>().norm() < 1e-9 || zb.head<2>().norm() < 1e-9) return 0.0;
+  return std::abs(std::remainder(std::atan2(za.y(), za.x()) - std::atan2(zb.y(), zb.x()), 2.0 * M_PI));
+}
+
 }  // namespace
 
 bool FrameOverlapConfig::IsValid(std::string* why) const {
@@ -60,6 +68,7 @@ bool FrameOverlapConfig::IsValid(std::string* why) const {
   if (depth_stride_px < 1) return fail("depth_stride_px must be >= 1");
   if (point_stride < 1) return fail("point_stride must be >= 1");
   if (!(depth_tolerance_m > 0) || !(depth_tolerance_rel >= 0)) return fail("depth tolerances must be > 0");
+  if (!(near_range_m > 0) || !std::isfinite(near_range_m)) return fail("near_range_m must be > 0");
   return true;
 }
 
@@ -69,10 +78,15 @@ FrameOverlap::FrameOverlap(const PinholeCamera& camera, FrameOverlapConfig confi
   if (!config_.IsValid(&why)) throw std::invalid_argument("FrameOverlapConfig: " + why);
 }
 
-void FrameOverlap::AddFrame(int64_t t_ns, const Eigen::Isometry3d& T_world_cam, const cv::Mat& depth) {
+void FrameOverlap::AddFrame(int64_t t_ns, const Eigen::Isometry3d& T_world_cam, const cv::Mat& depth,
+                            const cv::Mat& semantic) {
   if (depth.type() != CV_32FC1 || depth.cols != camera_.width || depth.rows != camera_.height) {
     throw std::invalid_argument("FrameOverlap::AddFrame: depth must be CV_32FC1 of the camera's size");
   }
+  if (!semantic.empty() && (semantic.type() != CV_8UC1 || semantic.size() != depth.size())) {
+    throw std::invalid_argument("FrameOverlap::AddFrame: semantic must be CV_8UC1 of the depth's size");
+  }
+  constexpr uint8_t kGround = 1;  // terrain::SurfaceId::kGround (sim/export does not see terrain/)
   const int s = config_.depth_stride_px;
   Frame f;
   f.t_ns = t_ns;
@@ -84,9 +98,12 @@ void FrameOverlap::AddFrame(int64_t t_ns, const Eigen::Isometry3d& T_world_cam, 
   for (int r = 0; r < f.depth.rows; r += config_.point_stride) {
     for (int c = 0; c < f.depth.cols; c += config_.point_stride) {
       const float z = f.depth.at<float>(r, c);
-      if (!(z > 0.0f) || !std::isfinite(z)) continue;
+      if (!(z > 0.0f) || !std::isfinite(z) || z > config_.near_range_m) continue;
+      if (!semantic.empty() && semantic.at<uint8_t>(r * s + s / 2, c * s + s / 2) != kGround) continue;
       const Eigen::Vector2d xy = UnprojectPixel(camera_, c * s + s / 2, r * s + s / 2);
-      const Eigen::Vector3d p_world = T_world_cam * Eigen::Vector3d(xy.x() * z, xy.y() * z, z);
+      const Eigen::Vector3d p_cam(xy.x() * z, xy.y() * z, z);
+      if (p_cam.norm() > config_.near_range_m) continue;
+      const Eigen::Vector3d p_world = T_world_cam * p_cam;
       f.points_world.push_back(p_world.cast<float>());
       f.box.extend(f.points_world.back());
     }
@@ -105,7 +122,7 @@ double FrameOverlap::Fraction(const Frame& a, const Frame& b, int step) const {
   for (size_t k = 0; k < a.points_world.size(); k += step) {
     ++tested;
     const Eigen::Vector3d p = b.T_cam_world * a.points_world[k].cast<double>();
-    if (p.z() <= 1e-6) continue;
+    if (p.z() <= 1e-6 || p.norm() > config_.near_range_m) continue;
     const Eigen::Vector2d uv = ProjectPoint(camera_, p);
     if (uv.x() < 0 || uv.y() < 0 || uv.x() > camera_.width - 1 || uv.y() > camera_.height - 1) continue;
     const double tol = config_.depth_tolerance_m + config_.depth_tolerance_rel * p.z();
@@ -140,7 +157,11 @@ std::vector<FrameOverlapPair> FrameOverlap::ComputePairs() const {
         continue;
       }
       const double overlap = Fraction(a, b, 1);
-      if (overlap > config_.min_overlap) per_frame[i].push_back({i, j, a.t_ns, b.t_ns, overlap});
+      if (overlap > config_.min_overlap) {
+        const Eigen::Isometry3d T_world_a = a.T_cam_world.inverse(), T_world_b = b.T_cam_world.inverse();
+        const double distance = (T_world_a.translation() - T_world_b.translation()).norm();
+        per_frame[i].push_back({i, j, a.t_ns, b.t_ns, overlap, distance, HeadingDifference(T_world_a, T_world_b)});
+      }
     }
   });
   std::vector<FrameOverlapPair> pairs;
@@ -151,11 +172,12 @@ std::vector<FrameOverlapPair> FrameOverlap::ComputePairs() const {
 void WriteFrameOverlapCsv(const std::string& path, const std::vector<FrameOverlapPair>& pairs) {
   std::ofstream out(path);
   if (!out) throw std::runtime_error(path + ": cannot open for writing");
-  out << "#frame_i,frame_j,t_i [ns],t_j [ns],overlap\n";
-  char buf[96];
+  out << "#frame_i,frame_j,t_i [ns],t_j [ns],overlap,camera_distance [m],heading_difference [deg]\n";
+  char buf[160];
   for (const auto& p : pairs) {
-    std::snprintf(buf, sizeof(buf), "%d,%d,%lld,%lld,%.4f\n", p.i, p.j,
-                  static_cast<long long>(p.t_i_ns), static_cast<long long>(p.t_j_ns), p.overlap);
+    std::snprintf(buf, sizeof(buf), "%d,%d,%lld,%lld,%.4f,%.3f,%.2f\n", p.i, p.j, static_cast<long long>(p.t_i_ns),
+                  static_cast<long long>(p.t_j_ns), p.overlap, p.camera_distance_m,
+                  p.heading_difference_rad * 180.0 / M_PI);
     out << buf;
   }
   out.close();

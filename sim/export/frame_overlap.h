@@ -1,8 +1,11 @@
 #pragma once
-// Exact ground truth of revisits from stored depth and poses, without re-rendering:
-// overlap(i, j) = fraction of frame i's ground-truth surface points (back-projected from its
-// depth, subsampled) that frame j sees unoccluded: in front of j, inside its image, and with a
-// predicted depth that agrees with j's own ground-truth depth there (so occluded points fail).
+// Exact ground truth of revisits from stored depth and poses, without re-rendering (issue 14):
+// overlap(i, j) = fraction of frame i's near ground points (back-projected from its depth,
+// subsampled, semantic ground, closer than near_range_m to camera i) that frame j sees
+// unoccluded within the same range: in front of j, inside its image, no further than
+// near_range_m from camera j, and with a predicted depth that agrees with j's own ground-truth
+// depth there (so occluded points fail). Near surface only, so a pair means the rover truly came
+// back (the two cameras are at most 2·near_range_m apart), not that both views share a far field.
 #include <Eigen/Geometry>
 #include <Eigen/StdVector>
 #include <opencv2/core.hpp>
@@ -21,6 +24,7 @@ struct FrameOverlapConfig {
   int point_stride = 2;               ///< frame i's points: every n-th kept sample per axis [-]
   double depth_tolerance_m = 0.05;    ///< depth agreement: |z - z_j| < tol_m + tol_rel·z [m]
   double depth_tolerance_rel = 0.02;  ///< relative part of the depth tolerance [-]
+  double near_range_m = 4.0;          ///< only surface this close to both cameras counts [m]
   bool IsValid(std::string* why) const;
 };
 
@@ -29,14 +33,18 @@ struct FrameOverlapPair {
   int j = 0;             ///< frame that must see them
   int64_t t_i_ns = 0;
   int64_t t_j_ns = 0;
-  double overlap = 0.0;  ///< fraction of i's points seen by j [0..1]
+  double overlap = 0.0;  ///< fraction of i's near points seen by j [0..1]
+  double camera_distance_m = 0.0;  ///< distance between the two camera centres [m]
+  double heading_difference_rad = 0.0;  ///< angle between the optical axes projected on the ground plane, [0, π] [rad]
 };
 
 class FrameOverlap {
  public:
   explicit FrameOverlap(const PinholeCamera& camera, FrameOverlapConfig config = {});
-  /// Stores a subsampled copy of the depth (CV_32FC1 z-depth [m], 0 = no hit) and the pose.
-  void AddFrame(int64_t t_ns, const Eigen::Isometry3d& T_world_cam, const cv::Mat& depth);
+  /// Stores a subsampled copy of the depth (CV_32FC1 z-depth [m], 0 = no hit) and the pose;
+  /// semantic (CV_8UC1 terrain::SurfaceId, optional) keeps only ground pixels as frame i's points.
+  void AddFrame(int64_t t_ns, const Eigen::Isometry3d& T_world_cam, const cv::Mat& depth,
+                const cv::Mat& semantic = cv::Mat());
   /// Fraction of frame i's points that frame j sees (any time separation); 0 if i has no points.
   double Overlap(int i, int j) const;
   /// All ordered pairs more than min_separation_s apart with overlap > min_overlap, sorted by
@@ -59,7 +67,8 @@ class FrameOverlap {
   std::vector<Frame> frames_;
 };
 
-/// CSV "frame_i,frame_j,t_i [ns],t_j [ns],overlap"; throws naming the file on failure.
+/// CSV "frame_i,frame_j,t_i [ns],t_j [ns],overlap,camera_distance [m],heading_difference [deg]";
+/// throws naming the file on failure.
 void WriteFrameOverlapCsv(const std::string& path, const std::vector<FrameOverlapPair>& pairs);
 
 }  // namespace regolith::sim

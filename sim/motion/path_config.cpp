@@ -56,6 +56,7 @@ bool SegmentIsValid(const PathConfig& config, int i, std::string* why) {
 }  // namespace
 
 bool PathConfig::IsValid(std::string* why) const {
+  if (!vibration.IsValid(why)) return false;
   const auto positive = [&](double value, const char* name) {
     return value > 0.0 && std::isfinite(value) ? true : Fail(why, Field("path", name, value, "must be > 0"));
   };

@@ -39,6 +39,8 @@ struct Phase {
   double heading_offset = 0.0;      ///< kDrive: body yaw minus path tangent [rad]
   Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< kTurn: footprint centre; kDrive: start [m]
   double yaw_from = 0.0, turn_sign = 1.0;              ///< kTurn: start yaw [rad], direction
+  double wheel0 = 0.0;             ///< wheel travel before the phase [m]
+  double wheel_per_lambda = 0.0;   ///< d(wheel travel)/dλ: 1 in drives, the wheel radius in turns [m/λ]
   Vector6d rest_pose = Vector6d::Zero();               ///< kStop: the constant pose channels
 };
 
@@ -115,20 +117,23 @@ Phase MakeTurn(const motion::Step& step, const PathConfig& config,
 }  // namespace
 
 struct Trajectory::Impl {
+  explicit Impl(const PathConfig& c) : config(c), vibration(c.vibration) {}
   PathConfig config;
+  RideVibration vibration;
   std::vector<Phase> phases;
   double duration = 0.0;
 };
 
 Trajectory::Trajectory(const PathConfig& config, const terrain::Heightfield& ground)
-    : impl_(std::make_unique<Impl>()) {
+    : impl_() {
   std::string why;
   if (!config.IsValid(&why)) throw std::invalid_argument(why);
+  impl_ = std::make_unique<Impl>(config);
   if (ground.nx < 2 || ground.ny < 2 || ground.z.size() != static_cast<size_t>(ground.nx) * ground.ny) {
     throw std::invalid_argument("path: the terrain heightfield is empty or inconsistent");
   }
-  impl_->config = config;
-  double t = 0.0, distance = 0.0;
+  double t = 0.0, distance = 0.0, wheel = 0.0;
+  const double wheel_radius = 0.5 * std::hypot(config.wheelbase_m, config.track_m);
   for (const motion::Step& step : motion::PlanPath(config)) {
     const std::string where = motion::SegmentName(config, step.segment);
     Phase phase;
@@ -144,7 +149,14 @@ Trajectory::Trajectory(const PathConfig& config, const terrain::Heightfield& gro
     phase.t0 = t;
     phase.duration = phase.profile ? phase.profile->duration() : step.duration_s;
     phase.distance0 = distance;
-    if (step.kind == motion::Step::Kind::kDrive) distance += phase.path->length();
+    phase.wheel0 = wheel;
+    if (step.kind == motion::Step::Kind::kDrive) {
+      distance += phase.path->length();
+      phase.wheel_per_lambda = 1.0;
+    } else if (step.kind == motion::Step::Kind::kTurn) {
+      phase.wheel_per_lambda = wheel_radius;  // skid-steering: the wheels roll their arc
+    }
+    if (phase.profile) wheel += phase.wheel_per_lambda * phase.profile->At(phase.profile->duration()).value;
     t += phase.duration;
     impl_->phases.push_back(std::move(phase));
   }
@@ -211,19 +223,36 @@ void ChannelsAtLambda(const Phase& phase, double lambda, Vector6d* q, Vector6d* 
   }
 }
 
-// Pose channels and their time derivatives at time t inside `phase`; *lambda = its parameter.
-void ChannelsAt(const Phase& phase, double t, Vector6d* q, Vector6d* dq, Vector6d* ddq, double* lambda) {
+// Pose channels and their time derivatives at time t inside `phase`; *lambda = its parameter,
+// *sample its profile sample (zero at rest).
+void ChannelsAt(const Phase& phase, double t, Vector6d* q, Vector6d* dq, Vector6d* ddq, double* lambda,
+                motion::ProfileSample* sample) {
   *q = phase.rest_pose;
   dq->setZero();
   ddq->setZero();
   *lambda = 0.0;
+  *sample = motion::ProfileSample{};
   if (!phase.profile) return;
   const motion::ProfileSample s = phase.profile->At(t - phase.t0);
+  *sample = s;
   *lambda = s.value;
   Vector6d d1, d2;
   ChannelsAtLambda(phase, s.value, q, &d1, &d2);
   *dq = d1 * s.rate;
   *ddq = d2 * (s.rate * s.rate) + d1 * s.accel;
+}
+
+// Adds the ride vibration at wheel travel w = wheel0 + c·λ(t): q̇ = q'(w)·ẇ, q̈ = q''(w)·ẇ² + q'(w)·ẅ.
+void AddVibration(const RideVibration& vibration, const Phase& phase, const motion::ProfileSample& s,
+                  Vector6d* q, Vector6d* dq, Vector6d* ddq) {
+  if (!vibration.enabled()) return;
+  const double c = phase.wheel_per_lambda;
+  Vector6d v, v1, v2;
+  vibration.At(phase.wheel0 + c * s.value, &v, &v1, &v2);
+  const double w_dot = c * s.rate, w_ddot = c * s.accel;
+  *q += v;
+  *dq += v1 * w_dot;
+  *ddq += v2 * (w_dot * w_dot) + v1 * w_ddot;
 }
 
 }  // namespace
@@ -233,7 +262,9 @@ BodyState Trajectory::At(int64_t t_ns) const {
   const Phase& phase = PhaseAt(impl_->phases, t);
   Vector6d q, dq, ddq;
   double lambda;
-  ChannelsAt(phase, t, &q, &dq, &ddq, &lambda);
+  motion::ProfileSample sample;
+  ChannelsAt(phase, t, &q, &dq, &ddq, &lambda, &sample);
+  AddVibration(impl_->vibration, phase, sample, &q, &dq, &ddq);
   BodyState state = motion::BodyFromChannels(q, dq, ddq, impl_->config.body_height_m);
   state.t_ns = t_ns;
   state.segment = phase.segment;
@@ -249,6 +280,17 @@ double Trajectory::DistanceAt(int64_t t_ns) const {
   const Phase& phase = PhaseAt(impl_->phases, t);
   if (phase.kind != motion::Step::Kind::kDrive) return phase.distance0;
   return phase.distance0 + phase.profile->At(t - phase.t0).value;
+}
+
+}  // namespace regolith::sim
+
+namespace regolith::sim {
+
+double Trajectory::WheelTravelAt(int64_t t_ns) const {
+  const double t = std::clamp(t_ns * 1e-9, 0.0, impl_->duration);
+  const Phase& phase = PhaseAt(impl_->phases, t);
+  if (!phase.profile) return phase.wheel0;
+  return phase.wheel0 + phase.wheel_per_lambda * phase.profile->At(t - phase.t0).value;
 }
 
 }  // namespace regolith::sim

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/motion/vibration.h"
 #include "terrain/heightfield.h"
 
 namespace regolith::sim {
@@ -52,6 +53,7 @@ struct PathConfig {
   double track_m = 0.6;            ///< lateral wheel spacing of the footprint [m]
   double body_height_m = 0.3;      ///< body origin above the ground plane, along its normal [m]
   double smoothing_m = 0.05;       ///< spline knot spacing; terrain detail below it is smoothed [m]
+  VibrationConfig vibration;       ///< ride vibration added to the body pose (images, IMU and truth)
   std::vector<PathSegment> segments;
   bool IsValid(std::string* why) const;
 };
@@ -76,6 +78,9 @@ class Trajectory {
   BodyState At(int64_t t_ns) const;
   /// Path length driven up to t [m].
   double DistanceAt(int64_t t_ns) const;
+  /// Wheel travel up to t: path length plus the wheels' arc in turns in place [m] (drives the
+  /// ride vibration).
+  double WheelTravelAt(int64_t t_ns) const;
   const PathConfig& config() const;
 
   struct Impl;

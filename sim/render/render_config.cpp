@@ -76,6 +76,17 @@ bool RenderConfig::IsValid(std::string* why) const {
   if (!(s.exposure > 0.0)) return Fail(why, "sensor: exposure must be > 0, got " + std::to_string(s.exposure));
   if (!(s.vignetting >= 0.0 && s.vignetting <= 1.0))
     return Fail(why, "sensor: vignetting must be in [0, 1], got " + std::to_string(s.vignetting));
+  if (!(s.mtf50_cycles_px == 0.0 || (s.mtf50_cycles_px >= 0.05 && s.mtf50_cycles_px <= 0.5)))
+    return Fail(why, "sensor: mtf50_cycles_px must be 0 (off) or in [0.05, 0.5], got " + Num(s.mtf50_cycles_px));
+  if (!(s.saturation_time_s > 0.0))
+    return Fail(why, "sensor: saturation_time_s must be > 0, got " + Num(s.saturation_time_s));
+  if (!(s.min_exposure_s > 0.0 && s.max_exposure_s >= s.min_exposure_s && s.max_exposure_s <= 1.0))
+    return Fail(why, "sensor: need 0 < min_exposure_s <= max_exposure_s <= 1 s, got " + Num(s.min_exposure_s) +
+                         ", " + Num(s.max_exposure_s));
+  if (!(s.exposure_time_constant_s >= 0.0 && std::isfinite(s.exposure_time_constant_s)))
+    return Fail(why, "sensor: exposure_time_constant_s must be >= 0, got " + Num(s.exposure_time_constant_s));
+  if (s.motion_blur_max_taps < 2 || s.motion_blur_max_taps > 256)
+    return Fail(why, "sensor: motion_blur_max_taps must be in [2, 256], got " + std::to_string(s.motion_blur_max_taps));
   return brdf_params.IsValid(why);
 }
 

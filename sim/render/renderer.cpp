@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sim/render/hash_random.h"
+#include "sim/render/motion_blur.h"
 #include "sim/render/ray_scene.h"
 #include "sim/render/render_view.h"
 #include "sim/render/sensor.h"
@@ -120,16 +121,48 @@ RenderedView StereoRenderer::TraceRadiance(const Eigen::Isometry3d& T_world_cam,
 
 StereoPair StereoRenderer::Render(const Eigen::Isometry3d& T_world_body, const Lighting& lighting,
                                   int64_t frame_index) const {
+  return Render(T_world_body, FrameExposure{}, lighting, frame_index);
+}
+
+namespace {
+
+/// T_cam_mid_cam_k of one camera for the body poses over the exposure.
+std::vector<Eigen::Isometry3d> CameraMotion(const Eigen::Isometry3d& T_world_cam_mid, const Eigen::Isometry3d& T_body_cam,
+                                            const std::vector<Eigen::Isometry3d>& T_world_body_during) {
+  std::vector<Eigen::Isometry3d> T_mid_during;
+  const Eigen::Isometry3d T_mid_world = T_world_cam_mid.inverse();
+  for (const Eigen::Isometry3d& T_world_body : T_world_body_during)
+    T_mid_during.push_back(T_mid_world * T_world_body * T_body_cam);
+  return T_mid_during;
+}
+
+}  // namespace
+
+StereoPair StereoRenderer::Render(const Eigen::Isometry3d& T_world_body, const FrameExposure& exposure,
+                                  const Lighting& lighting, int64_t frame_index) const {
   StereoPair pair;
+  const Eigen::Isometry3d T_body_right = rig_.T_body_left() * rig_.T_right_left().inverse();
   pair.T_world_left = T_world_body * rig_.T_body_left();
-  pair.T_world_right = pair.T_world_left * rig_.T_right_left().inverse();
+  pair.T_world_right = T_world_body * T_body_right;
   const uint64_t stream = 2 * static_cast<uint64_t>(frame_index);
   pair.left = TraceRadiance(pair.T_world_left, lighting, stream);
   pair.right = TraceRadiance(pair.T_world_right, lighting, stream + 1);
-  // One exposure for both cameras (stereo heads share it), chosen on the left image.
-  const double gain = state_->sensor.ExposureFor(pair.left.image);
-  pair.left.image = state_->sensor.Expose(pair.left.image, gain, SensorKey(config_.seed, stream));
-  pair.right.image = state_->sensor.Expose(pair.right.image, gain, SensorKey(config_.seed, stream + 1));
+  // One exposure for both cameras (stereo heads share it), metered on the left image.
+  const SensorModel& sensor = state_->sensor;
+  pair.metered_exposure_s = sensor.MeteredExposure(pair.left.image);
+  const bool follow = config_.sensor.auto_exposure && exposure.exposure_s > 0.0;
+  pair.exposure_s = follow ? exposure.exposure_s : pair.metered_exposure_s;
+  if (config_.sensor.motion_blur && exposure.T_world_body_during.size() >= 2) {
+    // Radiance integrated over the exposure; depth and semantic stay the mid-exposure truth.
+    const int taps = config_.sensor.motion_blur_max_taps;
+    pair.left.image = MotionBlur(pair.left.image, pair.left.depth, state_->camera,
+                                 CameraMotion(pair.T_world_left, rig_.T_body_left(), exposure.T_world_body_during), taps);
+    pair.right.image = MotionBlur(pair.right.image, pair.right.depth, state_->camera,
+                                  CameraMotion(pair.T_world_right, T_body_right, exposure.T_world_body_during), taps);
+  }
+  const double gain = sensor.GainFor(pair.exposure_s);
+  pair.left.image = sensor.Expose(sensor.ApplyOptics(pair.left.image), gain, SensorKey(config_.seed, stream));
+  pair.right.image = sensor.Expose(sensor.ApplyOptics(pair.right.image), gain, SensorKey(config_.seed, stream + 1));
   return pair;
 }
 
@@ -137,7 +170,7 @@ RenderedView StereoRenderer::RenderView(const Eigen::Isometry3d& T_world_cam, co
                                         uint64_t noise_stream) const {
   RenderedView view = TraceRadiance(T_world_cam, lighting, noise_stream);
   const double gain = state_->sensor.ExposureFor(view.image);
-  view.image = state_->sensor.Expose(view.image, gain, SensorKey(config_.seed, noise_stream));
+  view.image = state_->sensor.Expose(state_->sensor.ApplyOptics(view.image), gain, SensorKey(config_.seed, noise_stream));
   return view;
 }
 

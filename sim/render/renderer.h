@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/render/camera.h"
 #include "sim/render/shading.h"
@@ -26,14 +27,29 @@ struct Lighting {
   Eigen::Vector3d SunDirectionWorld() const;  ///< unit vector towards the sun
 };
 
+/// Optics and exposure (issue 14). Exposure time t relates to the signal by
+/// electrons = full_well · (t / saturation_time_s) · L/E_sun.
 struct SensorConfig {
-  bool auto_exposure = true;      ///< scale so the 99th-percentile radiance maps to ~90 % full well
-  double exposure = 1.0;          ///< fixed: electrons = exposure · full_well · L/E_sun, if !auto [-]
+  bool auto_exposure = true;      ///< meter so the 99th-percentile radiance maps to ~90 % full well
+  double exposure = 1.0;          ///< fixed exposure as t / saturation_time_s, if !auto [-]
   double full_well_e = 10000.0;   ///< electrons at saturation [e-]
   double read_noise_e = 12.0;     ///< read noise standard deviation [e-]
   double gamma = 1.0 / 2.2;       ///< output gamma [-]
-  double vignetting = 0.0;        ///< cos^4-style falloff strength at the corners, 0 = off [-]
+  double vignetting = 1.0;        ///< strength of natural cos^4 vignetting, 0 = off, 1 = full cos^4 [-]
   bool noise = true;              ///< shot + read + quantization noise on
+  /// Lens + pixel MTF50 (Gaussian PSF, sigma = sqrt(ln 2 / 2) / (pi · MTF50)); 0 = perfect optics.
+  /// 0.3 cycles/px: a good machine-vision lens on a 5-7 um pixel (Imatest MTF50 0.25-0.35).
+  double mtf50_cycles_px = 0.3;   ///< [cycles/px]
+  /// Exposure time at which L/E_sun = 1 fills the full well (sensor + aperture sensitivity):
+  /// 0.2 ms gives 1-2 ms on bright lunar regolith and ~5 ms on dark Etna basalt in full sun.
+  double saturation_time_s = 2e-4;  ///< [s]
+  double min_exposure_s = 2e-5;   ///< shortest exposure auto-exposure may choose [s]
+  double max_exposure_s = 0.03;   ///< longest exposure auto-exposure may choose [s]
+  /// Auto-exposure response: log exposure follows the metered one with this time constant, from
+  /// the frames before (a real AE loop meters frame k and applies it to frame k+1). 0 = instant.
+  double exposure_time_constant_s = 0.5;  ///< [s]
+  bool motion_blur = true;        ///< integrate the image over the exposure along the true motion
+  int motion_blur_max_taps = 24;  ///< most sub-exposure samples per pixel of the blur [-]
 };
 
 /// How sun visibility is found: a per-sun-direction visibility map over the heightfield vertices
@@ -60,8 +76,17 @@ struct RenderedView {
 struct StereoPair {
   RenderedView left;
   RenderedView right;
-  Eigen::Isometry3d T_world_left;
-  Eigen::Isometry3d T_world_right;
+  Eigen::Isometry3d T_world_left;   ///< mid-exposure pose (depth and semantic are exactly its)
+  Eigen::Isometry3d T_world_right;  ///< mid-exposure pose
+  double exposure_s = 0.0;          ///< exposure time of this frame [s]
+  double metered_exposure_s = 0.0;  ///< exposure the meter asks for on this frame's scene [s]
+};
+
+/// How one frame is exposed: the time, and the body poses at uniform times over it (first at
+/// the start of the exposure, last at its end; empty = the body stands still).
+struct FrameExposure {
+  double exposure_s = 0.0;  ///< <= 0: the metered exposure of this very frame (instant auto) [s]
+  std::vector<Eigen::Isometry3d> T_world_body_during;
 };
 
 class RayScene;
@@ -77,6 +102,10 @@ class StereoRenderer {
   /// Renders both cameras for the body pose T_world_body; frame_index seeds the sensor noise.
   StereoPair Render(const Eigen::Isometry3d& T_world_body, const Lighting& lighting,
                     int64_t frame_index) const;
+  /// Renders both cameras at the mid-exposure body pose T_world_body, exposed as `exposure`
+  /// says, motion-blurred along exposure.T_world_body_during (when the sensor's motion_blur is on).
+  StereoPair Render(const Eigen::Isometry3d& T_world_body, const FrameExposure& exposure,
+                    const Lighting& lighting, int64_t frame_index) const;
   /// Renders one camera at an arbitrary pose (camera frame OpenCV convention).
   RenderedView RenderView(const Eigen::Isometry3d& T_world_cam, const Lighting& lighting,
                           uint64_t noise_stream) const;

@@ -2,6 +2,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -47,10 +48,36 @@ SensorModel::SensorModel(const SensorConfig& config, const PinholeCamera& camera
     const double v = std::pow(static_cast<double>(i) / (kLutSize - 1), config.gamma);
     gamma_lut_[i] = static_cast<uint8_t>(std::lround(255.0 * v));  // quantisation: round to DN
   }
+  if (config.mtf50_cycles_px > 0.0) {
+    const double sigma = PsfSigmaPx(config.mtf50_cycles_px);
+    const int radius = std::max(1, static_cast<int>(std::ceil(4.0 * sigma)));
+    psf_kernel_.create(2 * radius + 1, 1, CV_32F);
+    double sum = 0.0;
+    for (int i = -radius; i <= radius; ++i) sum += std::exp(-0.5 * i * i / (sigma * sigma));
+    for (int i = -radius; i <= radius; ++i)
+      psf_kernel_.at<float>(i + radius) = static_cast<float>(std::exp(-0.5 * i * i / (sigma * sigma)) / sum);
+  }
 }
 
-double SensorModel::ExposureFor(const cv::Mat& radiance) const {
-  if (!config_.auto_exposure) return config_.exposure * config_.full_well_e;
+double SensorModel::PsfSigmaPx(double mtf50) { return std::sqrt(std::log(2.0) / 2.0) / (M_PI * mtf50); }
+
+double SensorModel::ExposureFor(const cv::Mat& radiance) const { return GainFor(MeteredExposure(radiance)); }
+
+cv::Mat SensorModel::ApplyOptics(const cv::Mat& radiance) const {
+  if (psf_kernel_.empty()) return radiance.clone();
+  cv::Mat out;
+  cv::sepFilter2D(radiance, out, CV_32F, psf_kernel_, psf_kernel_, cv::Point(-1, -1), 0.0, cv::BORDER_REFLECT);
+  return out;
+}
+
+float SensorModel::Vignetting(double u, double v) const {
+  const double xn = (u - camera_.cx) / camera_.fx, yn = (v - camera_.cy) / camera_.fy;
+  const double c2 = 1.0 / (1.0 + xn * xn + yn * yn);  // cos² of the field angle
+  return static_cast<float>((1.0 - config_.vignetting) + config_.vignetting * c2 * c2);
+}
+
+double SensorModel::MeteredExposure(const cv::Mat& radiance) const {
+  if (!config_.auto_exposure) return config_.exposure * config_.saturation_time_s;
   // 99th percentile over a regular subsample (every 3rd pixel of every 3rd row): deterministic.
   std::vector<float> values;
   values.reserve(static_cast<size_t>(radiance.rows / 3 + 1) * (radiance.cols / 3 + 1));
@@ -61,8 +88,8 @@ double SensorModel::ExposureFor(const cv::Mat& radiance) const {
   const size_t k = static_cast<size_t>(0.99 * (values.size() - 1));
   std::nth_element(values.begin(), values.begin() + k, values.end());
   const double p99 = values[k];
-  if (!(p99 > 0.0)) return config_.full_well_e;  // black scene: keep unit gain
-  return 0.9 * config_.full_well_e / p99;
+  if (!(p99 > 0.0)) return config_.max_exposure_s;  // black scene: open up fully
+  return std::clamp(0.9 * config_.saturation_time_s / p99, config_.min_exposure_s, config_.max_exposure_s);
 }
 
 cv::Mat SensorModel::Expose(const cv::Mat& radiance, double electrons_per_radiance, uint64_t noise_key) const {
@@ -76,15 +103,9 @@ cv::Mat SensorModel::Expose(const cv::Mat& radiance, double electrons_per_radian
     for (int v = r.begin(); v < r.end(); ++v) {
       const float* in = radiance.ptr<float>(v);
       uint8_t* dst = out.ptr<uint8_t>(v);
-      const float yn = static_cast<float>((v - camera_.cy) / camera_.fy);
       for (int u = 0; u < radiance.cols; ++u) {
         float e = gain * in[u];
-        if (vignetting > 0.0f) {
-          // Natural vignetting cos^4(theta) of the off-axis angle, blended by the strength.
-          const float xn = static_cast<float>((u - camera_.cx) / camera_.fx);
-          const float c2 = 1.0f / (1.0f + xn * xn + yn * yn);
-          e *= (1.0f - vignetting) + vignetting * c2 * c2;
-        }
+        if (vignetting > 0.0f) e *= Vignetting(u, v);  // natural cos^4 falloff of the field angle
         if (config_.noise) {
           const uint64_t h = HashCombine(noise_key, static_cast<uint64_t>(v) * radiance.cols + u);
           const float n_shot = normal_table_[h & 0xFFFFu], n_read = normal_table_[(h >> 16) & 0xFFFFu];

@@ -1,6 +1,6 @@
 #include "slam/metrics/pose_error.h"
 
-#include <Eigen/SVD>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -55,21 +55,12 @@ Eigen::Isometry3d AlignRigid(const std::vector<Eigen::Vector3d>& p_est,
   CheckSameSize(p_est.size(), p_gt.size(), "AlignRigid");
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   if (p_est.empty()) return T;
-  Eigen::Vector3d mean_est = Eigen::Vector3d::Zero(), mean_gt = Eigen::Vector3d::Zero();
+  Eigen::Matrix3Xd src(3, p_est.size()), dst(3, p_gt.size());
   for (size_t i = 0; i < p_est.size(); ++i) {
-    mean_est += p_est[i];
-    mean_gt += p_gt[i];
+    src.col(static_cast<Eigen::Index>(i)) = p_est[i];
+    dst.col(static_cast<Eigen::Index>(i)) = p_gt[i];
   }
-  mean_est /= p_est.size();
-  mean_gt /= p_gt.size();
-  Eigen::Matrix3d H = Eigen::Matrix3d::Zero();  // cross-covariance Σ (p_gt − μ_gt)(p_est − μ_est)ᵀ
-  for (size_t i = 0; i < p_est.size(); ++i) H += (p_gt[i] - mean_gt) * (p_est[i] - mean_est).transpose();
-  Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d S = Eigen::Matrix3d::Identity();
-  if ((svd.matrixU() * svd.matrixV().transpose()).determinant() < 0) S(2, 2) = -1;  // no reflection
-  const Eigen::Matrix3d R = svd.matrixU() * S * svd.matrixV().transpose();
-  T.linear() = R;
-  T.translation() = mean_gt - R * mean_est;
+  T.matrix() = Eigen::umeyama(src, dst, /*with_scaling=*/false);  // Horn/Umeyama, no reflection
   return T;
 }
 
@@ -107,6 +98,47 @@ RpeResult Rpe(const std::vector<Eigen::Isometry3d>& T_world_est,
     r.rotation_rmse_rad = std::sqrt(r.rotation_rmse_rad / r.count);
   }
   return r;
+}
+
+RpeResult RpeOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
+                          const std::vector<Eigen::Isometry3d>& T_world_gt, double distance_m) {
+  CheckSameSize(T_world_est.size(), T_world_gt.size(), "RpeOverDistance");
+  if (!(distance_m > 0.0)) throw std::invalid_argument("RpeOverDistance: distance must be > 0");
+  std::vector<double> s(T_world_gt.size(), 0.0);  // ground-truth path length up to pose i [m]
+  for (size_t i = 1; i < T_world_gt.size(); ++i) {
+    s[i] = s[i - 1] + (T_world_gt[i].translation() - T_world_gt[i - 1].translation()).norm();
+  }
+  RpeResult r;
+  size_t j = 0;
+  for (size_t i = 0; i < T_world_gt.size(); ++i) {
+    j = std::max(j, i);
+    while (j < T_world_gt.size() && s[j] - s[i] < distance_m) ++j;
+    if (j == T_world_gt.size()) break;
+    const Eigen::Isometry3d d_est = T_world_est[i].inverse() * T_world_est[j];
+    const Eigen::Isometry3d d_gt = T_world_gt[i].inverse() * T_world_gt[j];
+    const Eigen::Isometry3d e = d_gt.inverse() * d_est;
+    r.translation_rmse_m += e.translation().squaredNorm();
+    const double a = RotationAngle(e.rotation());
+    r.rotation_rmse_rad += a * a;
+    ++r.count;
+  }
+  if (r.count > 0) {
+    r.translation_rmse_m = std::sqrt(r.translation_rmse_m / r.count);
+    r.rotation_rmse_rad = std::sqrt(r.rotation_rmse_rad / r.count);
+  }
+  return r;
+}
+
+Eigen::Isometry3d GravityAlignedFrame(const Eigen::Isometry3d& T_world_body) {
+  const Eigen::Matrix3d R = T_world_body.linear();
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d x = R.col(0) - z * z.dot(R.col(0));
+  if (x.norm() < 1e-6) x = R.col(1) - z * z.dot(R.col(1));
+  x.normalize();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << x, z.cross(x), z;
+  T.translation() = T_world_body.translation();
+  return T;
 }
 
 }  // namespace regolith::slam

@@ -43,5 +43,15 @@ struct RpeResult {
 /// Relative pose error over index offset `delta` (pose i to i+delta).
 RpeResult Rpe(const std::vector<Eigen::Isometry3d>& T_world_est,
               const std::vector<Eigen::Isometry3d>& T_world_gt, int delta);
+/// Relative pose error over a ground-truth path length: from every pose i to the first pose j
+/// whose ground-truth path length from i reaches distance_m (pairs that never reach it are
+/// left out). E = (T_gt,i⁻¹ T_gt,j)⁻¹ (T_est,i⁻¹ T_est,j).
+RpeResult RpeOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
+                          const std::vector<Eigen::Isometry3d>& T_world_gt, double distance_m);
+
+/// The gravity-aligned frame at a body pose, as SubmapBuilder builds a submap origin: the
+/// position of the body, z up (world gravity along −z), x the body x made horizontal (body y
+/// when body x is vertical). The ground-truth submap origin is this of the exact body pose.
+Eigen::Isometry3d GravityAlignedFrame(const Eigen::Isometry3d& T_world_body);
 
 }  // namespace regolith::slam

@@ -1,7 +1,8 @@
 // `regolith bench realism`: do rendered images carry what the SLAM front end needs (issue 2)?
 // Per preset x sun elevation x pose: ORB features on the left image and their spread over an
 // 8x6 grid; SGM (the SLAM's own StereoSGBM settings) valid fraction on ground pixels closer than
-// 6 m and its median absolute error against the ground-truth disparity f·b/z.
+// 6 m and its median absolute error against the ground-truth disparity f·b/z; and the exponent α
+// of the left image's radially averaged power spectrum P ∝ f^-α over 0.02-0.4 cycles/px (issue 14).
 #include <opencv2/features2d.hpp>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/render/image_statistics.h"
 #include "sim/render/renderer.h"
 #include "slam/frontend/stereo_depth.h"
 #include "terrain/terrain.h"
@@ -34,6 +36,7 @@ struct RealismArgs {
 struct Figures {
   int orb = 0;
   double grid_coverage = 0.0, sgm_valid = 0.0, sgm_median_err_px = 0.0;
+  double alpha = 0.0;  ///< power_spectrum_alpha of the left image [-]
 };
 
 Figures Measure(const sim::StereoPair& pair, const sim::StereoRigConfig& rig) {
@@ -47,6 +50,7 @@ Figures Measure(const sim::StereoPair& pair, const sim::StereoRigConfig& rig) {
     const int cy = std::min(5, static_cast<int>(k.pt.y * 6 / rig.height));
     ++cells[cy * 8 + cx];
   }
+  f.alpha = sim::FitPowerSpectrum(pair.left.image).alpha;
   f.grid_coverage = std::count_if(cells.begin(), cells.end(), [](int c) { return c > 0; }) / 48.0;
   const cv::Mat disparity = regolith::slam::ComputeDisparity(pair.left.image, pair.right.image, {});
   const float fb = static_cast<float>(rig.fx * rig.baseline_m);
@@ -74,8 +78,9 @@ int Run(const RealismArgs& a) {
   struct Pose { double x, y, yaw_deg; };
   const std::vector<Pose> poses = {{0.0, 0.0, 30.0}, {6.0, -4.0, 200.0}};
   int cases = 0, passed = 0;
-  std::printf("%-6s %5s %5s %6s %8s %9s %13s %s\n", "preset", "el", "pose", "orb", "grid_cov", "sgm_valid",
-              "sgm_med_err", "pass");
+  int alpha_in_range = 0;
+  std::printf("%-6s %5s %5s %6s %8s %9s %13s %20s %s\n", "preset", "el", "pose", "orb", "grid_cov", "sgm_valid",
+              "sgm_med_err", "power_spectrum_alpha", "pass");
   for (const std::string& preset : a.presets) {
     const terrain::Terrain t = terrain::Generate(terrain::MakePresetConfig(terrain::ParsePreset(preset), a.seed, a.size_m));
     sim::RenderConfig config;
@@ -93,13 +98,16 @@ int Run(const RealismArgs& a) {
         const bool ok = f.orb >= 500 && f.grid_coverage >= 0.7 && f.sgm_valid >= 0.8 && f.sgm_median_err_px < 0.5;
         ++cases;
         passed += ok;
-        std::printf("%-6s %5.0f %5zu %6d %8.2f %9.3f %13.3f %s\n", preset.c_str(), el, p, f.orb, f.grid_coverage,
-                    f.sgm_valid, f.sgm_median_err_px, ok ? "yes" : "NO");
+        alpha_in_range += f.alpha >= 1.6 && f.alpha <= 3.0;
+        std::printf("%-6s %5.0f %5zu %6d %8.2f %9.3f %13.3f %20.2f %s\n", preset.c_str(), el, p, f.orb,
+                    f.grid_coverage, f.sgm_valid, f.sgm_median_err_px, f.alpha, ok ? "yes" : "NO");
       }
     }
   }
   std::printf("realism_cases_passed: %d of %d (ORB >= 500, grid >= 0.70, SGM valid >= 0.80, median err < 0.5 px)\n",
               passed, cases);
+  std::printf("power_spectrum_alpha_in_range: %d of %d (1.6 <= alpha <= 3.0 over 0.02-0.4 cycles/px)\n",
+              alpha_in_range, cases);
   return 0;
 }
 

@@ -91,6 +91,12 @@ inline double AllanDeviation(const std::vector<double>& rate, double dt, int m) 
 }
 
 /// The 60 s realistic path: a line, an arc, a full circle, a stop and a line back.
+/// The same path without ride vibration: for tests of the smooth path's own geometry.
+inline PathConfig Smooth(PathConfig config) {
+  config.vibration.enabled = false;
+  return config;
+}
+
 inline PathConfig RealisticPath() {
   PathConfig config;
   config.start = {-3.0, -2.0};

@@ -37,7 +37,7 @@ double MaxWheelError(const Trajectory& trajectory, const terrain::Heightfield& g
 
 TEST(TerrainFollow, WheelsStayOnUndulatingGround) {
   const terrain::Heightfield ground = motion_test::MakeGround(motion_test::Undulating);
-  const Trajectory trajectory(motion_test::RealisticPath(), ground);
+  const Trajectory trajectory(motion_test::Smooth(motion_test::RealisticPath()), ground);
   double beyond_twist = 0.0;
   const double worst = MaxWheelError(trajectory, ground, &beyond_twist);
   std::cout << "[ measured ] max wheel contact height error on undulating ground: " << worst
@@ -55,7 +55,7 @@ TEST(TerrainFollow, RollAndPitchFollowATiltedPlane) {
   turn.kind = PathSegment::Kind::kTurnInPlace;
   turn.angle_rad = 2.0;
   config.segments.push_back(turn);
-  const Trajectory trajectory(config, ground);
+  const Trajectory trajectory(motion_test::Smooth(config), ground);
   double worst_line = 0.0, worst_all = 0.0;
   for (int64_t t = 0; t <= trajectory.duration_ns(); t += 20 * kMs) {
     const BodyState s = trajectory.At(t);

@@ -32,27 +32,33 @@ double Yaw(const BodyState& s) {
   return std::atan2(x.y(), x.x());
 }
 
-TEST(Trajectory, FiniteDifferencesMatchAnalyticDerivatives) {
-  const terrain::Heightfield ground = motion_test::MakeGround(motion_test::Undulating);
-  const Trajectory trajectory(motion_test::RealisticPath(), ground);
-  const int64_t h = kMs;  // central differences over ±1 ms
+/// Central differences over ±h of position, velocity, attitude and ω against the analytic values.
+void ExpectDerivativesMatch(const Trajectory& trajectory, int64_t h, const char* what) {
   double worst_v = 0.0, worst_a = 0.0, worst_w = 0.0, worst_alpha = 0.0;
+  const double dt = 2e-9 * h;
   for (int64_t t = 2 * h; t < trajectory.duration_ns() - 2 * h; t += 37 * kMs) {
     const BodyState m = trajectory.At(t - h), c = trajectory.At(t), p = trajectory.At(t + h);
-    const Eigen::Vector3d v_fd = (p.T_world_body.translation() - m.T_world_body.translation()) / 2e-3;
-    const Eigen::Vector3d a_fd = (p.v_world - m.v_world) / 2e-3;
-    const Eigen::Vector3d w_fd = LogSO3(m.T_world_body.linear().transpose() * p.T_world_body.linear()) / 2e-3;
+    const Eigen::Vector3d v_fd = (p.T_world_body.translation() - m.T_world_body.translation()) / dt;
+    const Eigen::Vector3d a_fd = (p.v_world - m.v_world) / dt;
+    const Eigen::Vector3d w_fd = LogSO3(m.T_world_body.linear().transpose() * p.T_world_body.linear()) / dt;
     worst_v = std::max(worst_v, (v_fd - c.v_world).norm());
     worst_a = std::max(worst_a, (a_fd - c.a_world).norm());
     worst_w = std::max(worst_w, (w_fd - c.omega_body).norm());
-    worst_alpha = std::max(worst_alpha, ((p.omega_body - m.omega_body) / 2e-3 - c.alpha_body).norm());
+    worst_alpha = std::max(worst_alpha, ((p.omega_body - m.omega_body) / dt - c.alpha_body).norm());
   }
-  std::cout << "[ measured ] max |FD - analytic|: v " << worst_v << " m/s, a " << worst_a
-            << " m/s², ω " << worst_w << " rad/s, ω̇ " << worst_alpha << " rad/s²\n";
-  EXPECT_LT(worst_v, 1e-6) << "velocity is the derivative of position";
-  EXPECT_LT(worst_a, 1e-5) << "acceleration is the derivative of velocity";
-  EXPECT_LT(worst_w, 1e-5) << "ω_body is the derivative of the attitude";
-  EXPECT_LT(worst_alpha, 1e-4) << "alpha_body is the derivative of ω_body";
+  std::cout << "[ measured ] " << what << ", h " << h << " ns: max |FD - analytic|: v " << worst_v << " m/s, a "
+            << worst_a << " m/s², ω " << worst_w << " rad/s, ω̇ " << worst_alpha << " rad/s²\n";
+  EXPECT_LT(worst_v, 1e-6) << what << ": velocity is the derivative of position";
+  EXPECT_LT(worst_a, 1e-5) << what << ": acceleration is the derivative of velocity";
+  EXPECT_LT(worst_w, 1e-5) << what << ": ω_body is the derivative of the attitude";
+  EXPECT_LT(worst_alpha, 1e-4) << what << ": alpha_body is the derivative of ω_body";
+}
+
+TEST(Trajectory, FiniteDifferencesMatchAnalyticDerivatives) {
+  const terrain::Heightfield ground = motion_test::MakeGround(motion_test::Undulating);
+  ExpectDerivativesMatch(Trajectory(motion_test::Smooth(motion_test::RealisticPath()), ground), kMs, "smooth path");
+  // Ride vibration reaches 10 Hz: ±50 us keeps the differences' truncation error below the bounds.
+  ExpectDerivativesMatch(Trajectory(motion_test::RealisticPath(), ground), kMs / 20, "with ride vibration");
 }
 
 // Largest change of a and ω between samples `step` apart over the whole trajectory.
@@ -72,7 +78,7 @@ TEST(Trajectory, AccelerationAndAngularVelocityHaveNoJumps) {
   // C2: a and ω are continuous, so their largest change between samples shrinks with the step
   // (by 4 from 1 ms to 0.25 ms); a jump anywhere would keep it constant.
   const terrain::Heightfield ground = motion_test::MakeGround(motion_test::Undulating);
-  const Trajectory trajectory(motion_test::RealisticPath(), ground);
+  const Trajectory trajectory(motion_test::Smooth(motion_test::RealisticPath()), ground);
   const auto [da_coarse, dw_coarse] = MaxChange(trajectory, kMs);
   const auto [da_fine, dw_fine] = MaxChange(trajectory, kMs / 4);
   std::cout << "[ measured ] max change per 1 ms / 0.25 ms: a " << da_coarse << " / " << da_fine
@@ -84,7 +90,7 @@ TEST(Trajectory, AccelerationAndAngularVelocityHaveNoJumps) {
 }
 
 TEST(Trajectory, StartsAndEndsAtRestAndStopsAreReal) {
-  const Trajectory trajectory(motion_test::RealisticPath(), Flat());
+  const Trajectory trajectory(motion_test::Smooth(motion_test::RealisticPath()), Flat());
   const BodyState start = trajectory.At(0), end = trajectory.At(trajectory.duration_ns());
   EXPECT_EQ(start.v_world.norm(), 0.0);
   EXPECT_EQ(start.a_world.norm(), 0.0);
@@ -106,7 +112,7 @@ TEST(Trajectory, LineReachesCruiseSpeedWithinAccelerationLimit) {
   PathSegment line = Segment(Kind::kLine);
   line.to = {5.0, 0.0};
   config.segments = {line};
-  const Trajectory trajectory(config, Flat());
+  const Trajectory trajectory(motion_test::Smooth(config), Flat());
   double max_speed = 0.0, max_accel = 0.0;
   for (int64_t t = 0; t <= trajectory.duration_ns(); t += 10 * kMs) {
     const BodyState s = trajectory.At(t);
@@ -134,7 +140,7 @@ TEST(Trajectory, HeadingFollowsTheTangentOnCircleAndFigureEight) {
   eight.center = {2.0, 0.0};
   eight.radius_m = 1.5;
   config.segments = {circle, eight};
-  const Trajectory trajectory(config, Flat());
+  const Trajectory trajectory(motion_test::Smooth(config), Flat());
   double max_slip = 0.0, max_radius_error = 0.0, max_yaw_rate = 0.0;
   for (int64_t t = 0; t <= trajectory.duration_ns(); t += 50 * kMs) {
     const BodyState s = trajectory.At(t);
@@ -176,7 +182,7 @@ TEST(Trajectory, TurnInPlaceRotatesAboutZOnly) {
   PathSegment turn = Segment(Kind::kTurnInPlace);
   turn.angle_rad = -M_PI / 2;
   config.segments = {turn};
-  const Trajectory trajectory(config, Flat());
+  const Trajectory trajectory(motion_test::Smooth(config), Flat());
   double max_rate = 0.0;
   for (int64_t t = 0; t <= trajectory.duration_ns(); t += 20 * kMs) {
     const BodyState s = trajectory.At(t);
@@ -194,7 +200,7 @@ TEST(Trajectory, WaypointCornersAreBlendedWithoutStopping) {
   PathSegment square = Segment(Kind::kWaypoints);
   square.waypoints = {{4.0, 0.0}, {4.0, 4.0}, {0.0, 4.0}};
   config.segments = {square};
-  const Trajectory trajectory(config, Flat());
+  const Trajectory trajectory(motion_test::Smooth(config), Flat());
   double min_speed = 1e9, max_yaw_rate = 0.0;
   for (int64_t t = 0; t <= trajectory.duration_ns(); t += 20 * kMs) {
     const BodyState s = trajectory.At(t);
@@ -219,7 +225,7 @@ TEST(Trajectory, RevisitWithLateralAndHeadingOffsetInReverse) {
   revisit.heading_offset_rad = M_PI / 4;
   revisit.reverse = true;
   config.segments = {line, revisit};
-  const Trajectory trajectory(config, Flat());
+  const Trajectory trajectory(motion_test::Smooth(config), Flat());
   int revisit_samples = 0;
   for (int64_t t = 0; t <= trajectory.duration_ns(); t += 50 * kMs) {
     const BodyState s = trajectory.At(t);
@@ -250,7 +256,7 @@ TEST(Trajectory, RevisitOfWaypointsWithLateralOffsetKeepsParallelLines) {
   revisit.revisit_segment = 0;
   revisit.lateral_offset_m = -0.5;  // to the right of the original
   config.segments = {corner, back, revisit};
-  const Trajectory trajectory(config, Flat());
+  const Trajectory trajectory(motion_test::Smooth(config), Flat());
   int on_first = 0, on_second = 0;
   for (int64_t t = 0; t <= trajectory.duration_ns(); t += 50 * kMs) {
     const BodyState s = trajectory.At(t);
@@ -278,7 +284,7 @@ TEST(Trajectory, RevisitOfACircleWithOffsetChangesItsRadius) {
   revisit.revisit_segment = 0;
   revisit.lateral_offset_m = 0.5;  // to the left, towards the centre of a ccw circle
   config.segments = {circle, revisit};
-  const Trajectory trajectory(config, Flat());
+  const Trajectory trajectory(motion_test::Smooth(config), Flat());
   double max_error = 0.0;
   for (int64_t t = 0; t <= trajectory.duration_ns(); t += 50 * kMs) {
     const BodyState s = trajectory.At(t);

@@ -16,6 +16,7 @@ TEST(Sensor, PhotonTransferMatchesShotPlusReadPlusQuantisationNoise) {
   sc.gamma = 1.0;
   sc.full_well_e = 10000.0;
   sc.read_noise_e = 12.0;
+  sc.vignetting = 0.0;  // a flat field stays flat
   PinholeCamera cam;
   cam.width = 400;
   cam.height = 300;

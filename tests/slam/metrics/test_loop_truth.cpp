@@ -1,0 +1,126 @@
+// Loop ground truth (overlap of exactly placed submaps) and the loop metrics built on it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "slam/metrics/loop_truth.h"
+#include "slam/metrics/pose_error.h"
+
+namespace regolith::slam {
+namespace {
+
+Eigen::Isometry3d Pose(double yaw, double x, double y) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, y, 0);
+  return T;
+}
+
+// A flat 2 m × 2 m patch of ground in front of the submap origin, points every 5 cm.
+std::vector<Eigen::Vector3f> Patch() {
+  std::vector<Eigen::Vector3f> points;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) points.emplace_back(0.025f + 0.05f * i, -1.0f + 0.025f + 0.05f * j, 0.0f);
+  return points;
+}
+
+TruthSubmap Submap(int64_t id, const Eigen::Isometry3d& T_world_submap) { return {id, T_world_submap, Patch()}; }
+
+TEST(LoopTruth, OverlapIsTheSharedFractionOfTheSmallerSubmapAndFarPairsAreZero) {
+  // 0 and 3 see the same patch from origins 1 m apart along x: half of each patch is shared.
+  // 1 and 2 are neighbours of 0/3 in time or far away.
+  const std::vector<TruthSubmap> submaps = {Submap(0, Pose(0, 0, 0)), Submap(1, Pose(0, 20, 0)),
+                                            Submap(2, Pose(0, 40, 0)), Submap(3, Pose(0, 1, 0))};
+  LoopTruthConfig config;
+  const std::vector<PairTruth> truth = ComputeLoopTruth(submaps, config);
+  ASSERT_EQ(truth.size(), 3u) << "pairs with |i - j| >= 2: (2,0), (3,0), (3,1)";
+  const PairTruth* revisit = FindPair(truth, 3, 0);
+  ASSERT_NE(revisit, nullptr);
+  EXPECT_NEAR(revisit->overlap, 0.5, 0.03) << "half of the 2 m patch is shared after a 1 m shift";
+  EXPECT_TRUE(revisit->should_match);
+  EXPECT_NEAR((revisit->T_query_match_gt.translation() - Eigen::Vector3d(-1, 0, 0)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(FindPair(truth, 2, 0)->overlap, 0.0);
+  EXPECT_FALSE(FindPair(truth, 3, 1)->should_match);
+  EXPECT_EQ(FindPair(truth, 1, 0), nullptr) << "temporal neighbours are excluded as the queue excludes them";
+}
+
+TEST(LoopTruth, OverlapOfIdenticalCloudsIsOneAndOfDisjointOnesZero) {
+  std::vector<Eigen::Vector3d> a, b;
+  for (const auto& p : Patch()) {
+    a.push_back(p.cast<double>());
+    b.push_back(p.cast<double>() + Eigen::Vector3d(5, 0, 0));
+  }
+  EXPECT_DOUBLE_EQ(VoxelOverlap(a, a, 0.1, 0.1), 1.0);
+  EXPECT_DOUBLE_EQ(VoxelOverlap(a, b, 0.1, 0.1), 0.0);
+}
+
+TEST(LoopMetrics, RecallPrecisionFalseConstraintsAndCandidateRecallPerModality) {
+  // Two pairs should match: (3,0) and (5,2); (4,0) should not.
+  std::vector<PairTruth> truth(3);
+  truth[0] = {3, 0, 0.8, true, Pose(0.1, 1, 0)};
+  truth[1] = {5, 2, 0.6, true, Pose(-0.2, 0, 2)};
+  truth[2] = {4, 0, 0.1, false, Pose(0, 3, 0)};
+  LoopTruthConfig config;
+  std::vector<LoopConstraint> constraints = {
+      {3, 0, "3d", true, Pose(0.1 + 0.01, 1.1, 0)},   // correct: 0.1 m, 0.6°
+      {3, 0, "kf", true, Pose(0.1, 1.5, 0)},          // false: 0.5 m off
+      {4, 0, "kf", false, Pose(0, 0, 0)},             // queued, rejected
+  };
+  const LoopMetrics d3 = EvaluateLoops(truth, constraints, "3d", config);
+  EXPECT_EQ(d3.should_match, 2);
+  EXPECT_EQ(d3.accepted, 1);
+  EXPECT_EQ(d3.correct, 1);
+  EXPECT_EQ(d3.false_constraints, 0);
+  EXPECT_DOUBLE_EQ(d3.loop_recall, 0.5);
+  EXPECT_DOUBLE_EQ(d3.loop_precision, 1.0);
+  EXPECT_DOUBLE_EQ(d3.candidate_recall, 0.5) << "(5,2) was never queued: a queue miss, not a matcher miss";
+  const LoopMetrics kf = EvaluateLoops(truth, constraints, "kf", config);
+  EXPECT_EQ(kf.false_constraints, 1);
+  EXPECT_DOUBLE_EQ(kf.loop_precision, 0.0);
+  EXPECT_DOUBLE_EQ(kf.loop_recall, 0.0);
+  const LoopMetrics all = EvaluateLoops(truth, constraints, "all", config);
+  EXPECT_EQ(all.accepted, 2);
+  EXPECT_DOUBLE_EQ(all.loop_precision, 0.5);
+  EXPECT_DOUBLE_EQ(all.loop_recall, 0.5);
+  // A rotation error just above 3° makes the 3D constraint false.
+  constraints[0].T_query_match = Pose(0.1 + 0.0525, 1.0, 0);
+  EXPECT_EQ(EvaluateLoops(truth, constraints, "3d", config).false_constraints, 1);
+  constraints[0].T_query_match = Pose(0.1 + 0.0520, 1.0, 0);
+  EXPECT_EQ(EvaluateLoops(truth, constraints, "3d", config).false_constraints, 0);
+}
+
+TEST(LoopMetrics, NothingAcceptedHasPrecisionOneAndRecallZero) {
+  const std::vector<PairTruth> truth = {{3, 0, 0.8, true, Pose(0, 1, 0)}};
+  const LoopMetrics m = EvaluateLoops(truth, {}, "all", LoopTruthConfig{});
+  EXPECT_DOUBLE_EQ(m.loop_precision, 1.0);
+  EXPECT_DOUBLE_EQ(m.loop_recall, 0.0);
+  EXPECT_DOUBLE_EQ(m.candidate_recall, 0.0);
+}
+
+TEST(GravityAlignedFrame, KeepsPositionAndTheYawOfTheBodyXAxisAndDropsRollPitch) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  T.translation() = Eigen::Vector3d(1, 2, 3);
+  const Eigen::Isometry3d G = GravityAlignedFrame(T);
+  EXPECT_TRUE(G.translation().isApprox(T.translation()));
+  EXPECT_TRUE(G.linear().isApprox(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix(), 1e-12));
+}
+
+TEST(RpeOverDistance, ConstantScaleErrorGivesItsShareOfTheDistance) {
+  // Ground truth along x every 0.125 m; the estimate is 2 % too long: over 1 m the error is 2 cm.
+  std::vector<Eigen::Isometry3d> gt, est;
+  for (int i = 0; i <= 100; ++i) {
+    gt.push_back(Pose(0, 0.125 * i, 0));
+    est.push_back(Pose(0, 0.1275 * i, 0));
+  }
+  const RpeResult r = RpeOverDistance(est, gt, 1.0);
+  EXPECT_EQ(r.count, 93) << "poses 0..92 reach 1 m further along";
+  EXPECT_NEAR(r.translation_rmse_m, 0.02, 1e-9);
+  EXPECT_NEAR(r.rotation_rmse_rad, 0.0, 1e-12);
+  EXPECT_EQ(RpeOverDistance(est, gt, 50.0).count, 0) << "no pair spans 50 m";
+}
+
+}  // namespace
+}  // namespace regolith::slam
