@@ -82,6 +82,45 @@ TEST(SmoothShading, ParaboloidUnderGrazingSunHasNoFacetSteps) {
   EXPECT_LT(worst_abs, 0.01) << "radiance against the analytic paraboloid's";
 }
 
+TEST(SmoothShading, BumpLeaksNoLightPastTheTerminator) {
+  // The dome again, now with a strong micro-relief bump (slopes ~0.5), seen over the terminator
+  // of its smooth surface. The sun map, sampled on the vertices of the convex dome, still sees the
+  // sun a little past the terminator; bumped normals there face the sun. Neither may light it.
+  const double c = 0.5;
+  terrain::Terrain t = testing::MakeTerrain(4.0, 0.02, [&](double x, double y) { return -c * (x * x + y * y); }, 0.2);
+  terrain::FbmRelief bump;
+  bump.seed = 3;
+  bump.wavelength_m = 0.5f;
+  bump.scale_m = 0.1f;
+  t.micro_relief = terrain::MicroRelief(bump);
+  const StereoRigConfig rig = CloseRig();
+  const StereoRenderer renderer(t, rig, testing::LinearConfig(Brdf::kLambert));
+  const Lighting sun = testing::Sun(90, 10, 0.0);
+  const Eigen::Vector3d l = sun.SunDirectionWorld();
+  const Eigen::Vector3d eye(-std::tan(sun.sun_elevation_rad) / (2 * c * std::cos(sun.sun_elevation_rad)), 0.0, 0.6);
+  const RenderedView view = renderer.TraceRadiance(testing::LookDown(eye), sun, 0);
+  const PinholeCamera cam = rig.Camera();
+  int beyond = 0, leaking = 0, lit = 0, facing = 0;
+  for (int v = 0; v < cam.height; ++v)
+    for (int u = 0; u < cam.width; ++u) {
+      if (view.semantic.at<uint8_t>(v, u) != kGround) continue;
+      const Eigen::Vector3d p = LookDownPoint(cam, eye, u, v, view.depth.at<float>(v, u));
+      const double cos_i = Eigen::Vector3d(2 * c * p.x(), 2 * c * p.y(), 1.0).normalized().dot(l);
+      const float L = view.image.at<float>(v, u);
+      if (cos_i < -0.01) {
+        ++beyond;
+        leaking += L > 0.0f;
+      } else if (cos_i > 0.05) {
+        ++facing;
+        lit += L > 0.0f;
+      }
+    }
+  ASSERT_GT(beyond, 3000) << "the dark side must be in view";
+  ASSERT_GT(facing, 3000) << "the lit side must be in view";
+  EXPECT_EQ(leaking, 0) << "pixels lit where the smooth surface faces away from the sun";
+  EXPECT_GT(lit, facing / 4) << "the bump shades the lit side, it does not black it out";
+}
+
 /// A UV sphere of unit diameter resting on its base point (origin at the bottom), outward faces,
 /// one vertex at each pole.
 terrain::Mesh UnitSphere(int rings, int segments) {
