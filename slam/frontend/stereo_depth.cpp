@@ -1,6 +1,10 @@
 #include "slam/frontend/stereo_depth.h"
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -41,6 +45,9 @@ bool StereoDepthConfig::IsValid(std::string* why) const {
   if (!(min_range_m >= 0.0 && max_range_m > min_range_m))
     return Fail(why, "stereo_depth needs 0 <= min_range_m < max_range_m");
   if (cloud_stride_px < 1) return Fail(why, "stereo_depth.cloud_stride_px must be >= 1");
+  if (!(disparity_sigma_px > 0.0) || !(max_depth_sigma_m > 0.0))
+    return Fail(why, "stereo_depth needs disparity_sigma_px > 0 and max_depth_sigma_m > 0");
+  if (!(min_texture_grey >= 0.0)) return Fail(why, "stereo_depth.min_texture_grey must be >= 0");
   return true;
 }
 
@@ -62,11 +69,17 @@ cv::Mat ComputeDisparity(const cv::Mat& left, const cv::Mat& right, const Stereo
       config.p2 * area, config.disp12_max_diff_px, config.pre_filter_cap,
       config.uniqueness_ratio_pct, config.speckle_window_px, config.speckle_range_px, mode);
   cv::Mat disparity_fixed;  // CV_16S, 4 fractional bits
-  sgbm->compute(left, right, disparity_fixed);
+  try {
+    sgbm->compute(left, right, disparity_fixed);
+  } catch (const cv::Exception& e) {  // no OpenCV exception leaves the stage
+    throw std::invalid_argument("ComputeDisparity: StereoSGBM failed on " + std::to_string(left.cols) + "x" +
+                                std::to_string(left.rows) + " images: " + e.err + " (" + e.func + ")");
+  }
   cv::Mat disparity_px;
   disparity_fixed.convertTo(disparity_px, CV_32F, 1.0 / cv::StereoMatcher::DISP_SCALE);
   // SGBM marks unmatched pixels and removed speckles with (min_disparity - 1).
   disparity_px.setTo(-1.0f, disparity_px < static_cast<float>(config.min_disparity_px));
+  if (config.min_texture_grey > 0.0) disparity_px.setTo(-1.0f, TextureMask(left, config) == 0);
   return disparity_px;
 }
 
@@ -85,12 +98,48 @@ cv::Mat DisparityToDepth(const cv::Mat& disparity_px, const StereoCalibration& c
   return depth_m;
 }
 
+double DepthSigma(double z_m, const StereoCalibration& calib, const StereoDepthConfig& config) {
+  return z_m * z_m * config.disparity_sigma_px / (calib.fx() * calib.baseline_m);
+}
+
+double CloudMaxRange(const StereoCalibration& calib, const StereoDepthConfig& config) {
+  // σ_z = z²·σ_d/(f·b) ≤ σ_max  ⇔  z ≤ √(σ_max·f·b/σ_d)
+  const double z_sigma = std::sqrt(config.max_depth_sigma_m * calib.fx() * calib.baseline_m / config.disparity_sigma_px);
+  return std::min(config.max_range_m, z_sigma);
+}
+
+cv::Mat TextureMask(const cv::Mat& left, const StereoDepthConfig& config) {
+  if (left.empty() || left.type() != CV_8UC1)
+    throw std::invalid_argument("TextureMask: need a non-empty CV_8UC1 image, got type " + std::to_string(left.type()));
+  // |∂I/∂u| by the central difference, the direction SGM matches along, averaged over the block.
+  cv::Mat gradient;
+  cv::Sobel(left, gradient, CV_32F, 1, 0, 1, 0.5);
+  gradient = cv::abs(gradient);
+  cv::Mat mean;
+  cv::boxFilter(gradient, mean, CV_32F, cv::Size(config.block_size_px, config.block_size_px));
+  return mean >= static_cast<float>(config.min_texture_grey);
+}
+
+std::string ConfigFitsCalibration(const StereoDepthConfig& config, const StereoCalibration& calib) {
+  const int searched = config.min_disparity_px + config.num_disparities_px;
+  if (searched >= calib.width) {
+    return "stereo depth: min_disparity_px + num_disparities_px = " + std::to_string(searched) +
+           " must be below the image width " + std::to_string(calib.width) + " px";
+  }
+  if (config.block_size_px >= std::min(calib.width, calib.height)) {
+    return "stereo depth: block_size_px " + std::to_string(config.block_size_px) + " must be below the image size " +
+           std::to_string(calib.width) + "x" + std::to_string(calib.height) + " px";
+  }
+  return "";
+}
+
 Cloud::Ptr DepthToCloud(const cv::Mat& depth_m, const cv::Mat& left, const StereoCalibration& calib,
                         const StereoDepthConfig& config) {
   CheckCalibration(calib, "DepthToCloud");
   if (depth_m.type() != CV_32F || left.type() != CV_8UC1 || depth_m.size() != left.size())
     throw std::invalid_argument("DepthToCloud: need CV_32F depth and CV_8UC1 image of equal size");
   const int stride = config.cloud_stride_px;
+  const float max_range_m = static_cast<float>(CloudMaxRange(calib, config));
   const double inv_fx = 1.0 / calib.fx(), inv_fy = 1.0 / calib.fy();
   auto cloud = std::make_shared<Cloud>();
   cloud->reserve(static_cast<size_t>(depth_m.rows / stride + 1) * (depth_m.cols / stride + 1));
@@ -98,7 +147,7 @@ Cloud::Ptr DepthToCloud(const cv::Mat& depth_m, const cv::Mat& left, const Stere
     const float* z = depth_m.ptr<float>(v);
     const uint8_t* grey = left.ptr<uint8_t>(v);
     for (int u = 0; u < depth_m.cols; u += stride) {
-      if (!(z[u] > 0.f && z[u] >= config.min_range_m && z[u] <= config.max_range_m)) continue;  // 0 = no depth
+      if (!(z[u] > 0.f && z[u] >= config.min_range_m && z[u] <= max_range_m)) continue;  // 0 = no depth
       pcl::PointXYZRGB p;
       p.x = static_cast<float>((u - calib.cx()) * inv_fx * z[u]);
       p.y = static_cast<float>((v - calib.cy()) * inv_fy * z[u]);

@@ -1,8 +1,9 @@
 #pragma once
 // Stereo depth (DESIGN.md §4 slam/frontend): OpenCV semi-global matching (Hirschmüller 2008)
 // on a rectified pair -> disparity [px] -> depth z = f·b/d [m] -> a grey-coloured cloud in the
-// left camera frame (OpenCV: x right, y down, z forward), limited to a maximum range because
-// stereo depth error grows with z² (σ_z = z²·σ_d / (f·b)).
+// left camera frame (OpenCV: x right, y down, z forward). Depth error grows with z²
+// (σ_z = z²·σ_d / (f·b)), so the cloud ends where σ_z passes a bound, which gives each rig its own
+// range; pixels without texture (sky, flat shadow) get no disparity at all.
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -29,7 +30,10 @@ struct StereoDepthConfig {
   int pre_filter_cap = 31;       ///< clip of the x-derivative prefilter [grey]
   bool full_dp = false;          ///< 8 paths (slow) instead of the 3-way parallel variant
   double min_range_m = 0.3;      ///< nearer depths are dropped from the cloud [m]
-  double max_range_m = 6.0;      ///< farther depths (z) are dropped from the cloud [m]
+  double max_range_m = 20.0;     ///< hard cap on cloud depth (z) [m]; the σ_z bound below usually binds first
+  double disparity_sigma_px = 0.25;  ///< 1σ SGM disparity error [px], for σ_z = z²·σ_d/(f·b)
+  double max_depth_sigma_m = 0.15;   ///< cloud points need an expected depth error σ_z below this [m]
+  double min_texture_grey = 1.5;     ///< no disparity where the mean |∂I/∂u| over the block is below this [grey/px]
   int cloud_stride_px = 2;       ///< take every n-th pixel in u and v for the cloud [px]
   bool IsValid(std::string* why) const;
 };
@@ -42,15 +46,27 @@ struct DepthFrame {
   Cloud::Ptr cloud_cam;  ///< points in the left camera frame [m]
 };
 
-/// Semi-global matching with OpenCV's speckle filter; returns CV_32F disparity [px] with
-/// 1/16 px subpixel resolution (parabola fit in SGBM), invalid pixels set to -1.
+/// Semi-global matching with OpenCV's speckle filter, left-right check (disp12_max_diff_px) and
+/// uniqueness ratio, then the texture mask; returns CV_32F disparity [px] with 1/16 px subpixel
+/// resolution (parabola fit in SGBM), invalid pixels (no match, no texture) set to -1.
 /// Throws std::invalid_argument on empty or mismatched images or an invalid config.
 cv::Mat ComputeDisparity(const cv::Mat& left, const cv::Mat& right, const StereoDepthConfig& config);
 
 /// z = f·b/d [m] (CV_32F), 0 where the disparity is invalid (d ≤ 0).
 cv::Mat DisparityToDepth(const cv::Mat& disparity_px, const StereoCalibration& calib);
 
-/// Back-projects every `cloud_stride_px`-th pixel with min_range ≤ z ≤ max_range into the left
+/// Expected 1σ depth error of stereo at depth z: σ_z = z²·σ_d/(f·b) [m].
+double DepthSigma(double z_m, const StereoCalibration& calib, const StereoDepthConfig& config);
+/// Farthest depth the cloud keeps: min(max_range_m, the z where σ_z = max_depth_sigma_m) [m].
+double CloudMaxRange(const StereoCalibration& calib, const StereoDepthConfig& config);
+/// CV_8UC1, 255 where the left image has texture to match: the mean |∂I/∂u| (central difference)
+/// over the block_size_px window is at least min_texture_grey. Sky and flat shadow fail it.
+cv::Mat TextureMask(const cv::Mat& left, const StereoDepthConfig& config);
+/// Empty if the config can run on images of this calibration, else the reason (one line), e.g.
+/// num_disparities_px + min_disparity_px must stay below the image width.
+std::string ConfigFitsCalibration(const StereoDepthConfig& config, const StereoCalibration& calib);
+
+/// Back-projects every `cloud_stride_px`-th pixel with min_range ≤ z ≤ CloudMaxRange into the left
 /// camera frame, coloured with the grey value of `left` (CV_8UC1, same size as depth).
 Cloud::Ptr DepthToCloud(const cv::Mat& depth_m, const cv::Mat& left, const StereoCalibration& calib,
                         const StereoDepthConfig& config);

@@ -47,13 +47,14 @@ bool SubmapBuilderConfig::IsValid(std::string* why) const {
   if (!(max_position_sigma_m > 0.0 && max_rotation_sigma_rad > 0.0))
     return Fail(why, "submap.max_position_sigma_m and max_rotation_sigma_rad must be > 0");
   if (!(voxel_leaf_m > 0.0)) return Fail(why, "submap.voxel_leaf_m must be > 0, got " + std::to_string(voxel_leaf_m));
+  if (min_voxel_frames < 1) return Fail(why, "submap.min_voxel_frames must be >= 1, got " + std::to_string(min_voxel_frames));
   if (!(keyframe_translation_m > 0.0 && keyframe_rotation_rad > 0.0))
     return Fail(why, "submap.keyframe_translation_m and keyframe_rotation_rad must be > 0");
   return keyframe.IsValid(why);
 }
 
 SubmapBuilder::SubmapBuilder(const SubmapBuilderConfig& config, const StereoCalibration& calib)
-    : config_(config), calib_(calib), voxels_(config.voxel_leaf_m) {
+    : config_(config), calib_(calib), voxels_(config.voxel_leaf_m, config.min_voxel_frames) {
   std::string why;
   if (!config_.IsValid(&why) || !calib_.IsValid(&why)) throw std::invalid_argument("SubmapBuilder: " + why);
 }

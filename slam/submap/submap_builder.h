@@ -17,6 +17,7 @@ struct SubmapBuilderConfig {
   double max_position_sigma_m = 0.25;     ///< ... or beyond this 1σ position uncertainty [m]
   double max_rotation_sigma_rad = 0.035;  ///< ... or beyond this 1σ rotation uncertainty [rad] (2°)
   double voxel_leaf_m = 0.05;             ///< voxel filter leaf of the submap cloud [m]
+  int min_voxel_frames = 2;               ///< a voxel enters the submap cloud once this many frames observe it [frames]
   double keyframe_translation_m = 0.5;    ///< new keyframe beyond this translation [m]
   double keyframe_rotation_rad = 0.1745;  ///< ... or beyond this rotation [rad] (10°)
   KeyframeConfig keyframe;                ///< ORB and bucketing of keyframes

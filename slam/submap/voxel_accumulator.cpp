@@ -22,17 +22,19 @@ uint64_t Key(float x, float y, float z, double inv_leaf) {
 
 }  // namespace
 
-VoxelAccumulator::VoxelAccumulator(double leaf_m) {
-  if (!(leaf_m > 0.0)) {
+VoxelAccumulator::VoxelAccumulator(double leaf_m, int min_frames) {
+  if (!(leaf_m > 0.0) || min_frames < 1) {
     std::ostringstream os;
-    os << "VoxelAccumulator: leaf_m must be > 0, got " << leaf_m;
+    os << "VoxelAccumulator: need leaf_m > 0 and min_frames >= 1, got " << leaf_m << " m, " << min_frames;
     throw std::invalid_argument(os.str());
   }
   inv_leaf_ = 1.0 / leaf_m;
+  min_frames_ = static_cast<uint32_t>(min_frames);
 }
 
 void VoxelAccumulator::Add(const Cloud& cloud, const Eigen::Isometry3d& T_dst_src) {
   const Eigen::Affine3f T = T_dst_src.cast<float>();
+  const uint32_t frame = ++frames_added_;
   for (const auto& p_src : cloud) {
     const Eigen::Vector3f p = T * p_src.getVector3fMap();
     if (!p.allFinite()) continue;
@@ -40,13 +42,19 @@ void VoxelAccumulator::Add(const Cloud& cloud, const Eigen::Isometry3d& T_dst_sr
     s.x += p.x(); s.y += p.y(); s.z += p.z();
     s.r += p_src.r; s.g += p_src.g; s.b += p_src.b;
     ++s.n;
+    if (s.last_frame != frame) {
+      s.last_frame = frame;
+      ++s.frames;
+    }
   }
 }
 
 Cloud::Ptr VoxelAccumulator::Centroids() const {
   std::vector<uint64_t> keys;
   keys.reserve(voxels_.size());
-  for (const auto& kv : voxels_) keys.push_back(kv.first);
+  for (const auto& kv : voxels_) {
+    if (kv.second.frames >= min_frames_) keys.push_back(kv.first);
+  }
   std::sort(keys.begin(), keys.end());  // deterministic output order
   auto cloud = std::make_shared<Cloud>();
   cloud->reserve(keys.size());
