@@ -67,5 +67,39 @@ TEST(VoxelAccumulator, OnePointPerVoxelAndRejectsBadLeaf) {
   EXPECT_THROW(VoxelAccumulator(0.0), std::invalid_argument);
 }
 
+// Issue 13: a voxel reaches the submap cloud only when min_frames frames observe it; many points
+// of one frame in one voxel do not count as several observations.
+TEST(VoxelAccumulator, KeepsOnlyVoxelsSeenByEnoughFrames) {
+  auto point = [](float x, uint8_t grey) {
+    pcl::PointXYZRGB p;
+    p.x = x, p.y = 0.01f, p.z = 0.01f;
+    p.r = p.g = p.b = grey;
+    return p;
+  };
+  Cloud frame1, frame2, frame3;
+  frame1.push_back(point(0.01f, 10));  // voxel A: frames 1, 2, 3
+  frame1.push_back(point(0.02f, 10));
+  frame1.push_back(point(0.21f, 10));  // voxel B: frame 1 only, but 3 points
+  frame1.push_back(point(0.22f, 10));
+  frame1.push_back(point(0.23f, 10));
+  frame2.push_back(point(0.03f, 40));
+  frame2.push_back(point(0.41f, 40));  // voxel C: frames 2, 3
+  frame3.push_back(point(0.04f, 70));
+  frame3.push_back(point(0.42f, 70));
+  for (int min_frames : {1, 2, 3}) {
+    VoxelAccumulator acc(0.05, min_frames);
+    for (const Cloud* f : {&frame1, &frame2, &frame3}) acc.Add(*f, Eigen::Isometry3d::Identity());
+    const size_t expected = min_frames == 1 ? 3u : min_frames == 2 ? 2u : 1u;
+    const Cloud::Ptr c = acc.Centroids();
+    ASSERT_EQ(c->size(), expected) << "min_frames " << min_frames;
+    EXPECT_NEAR(c->front().x, (0.01f + 0.02f + 0.03f + 0.04f) / 4, 1e-6) << "voxel A keeps all its points";
+    EXPECT_EQ(c->front().r, 33) << "mean grey of voxel A (10, 10, 40, 70)";
+    acc.Clear();
+    acc.Add(frame1, Eigen::Isometry3d::Identity());
+    EXPECT_EQ(acc.Centroids()->size(), min_frames == 1 ? 2u : 0u) << "Clear restarts the frame count";
+  }
+  EXPECT_THROW(VoxelAccumulator(0.05, 0), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace regolith::slam
