@@ -2,22 +2,28 @@
 
 namespace regolith::scenarios {
 
-slam::StereoCalibration ToCalibration(const sim::StereoRigConfig& rig) {
-  const sim::PinholeCamera cam = rig.Camera();
-  slam::StereoCalibration calib;
-  calib.width = cam.width;
-  calib.height = cam.height;
-  calib.K << cam.fx, 0.0, cam.cx, 0.0, cam.fy, cam.cy, 0.0, 0.0, 1.0;
-  calib.baseline_m = rig.baseline_m;
-  calib.T_body_cam = rig.T_body_left();
-  return calib;
+slam::io::EurocCamera ToRawCamera(const sim::StereoRigConfig& rig, int cam) {
+  const sim::PinholeCamera k = rig.Camera();
+  slam::io::EurocCamera c;
+  c.width = k.width;
+  c.height = k.height;
+  c.intrinsics << k.fx, k.fy, k.cx, k.cy;
+  c.distortion = {k.k1, k.k2, k.p1, k.p2};
+  c.T_body_cam = cam == 0 ? rig.T_body_left() : rig.T_body_left() * rig.T_right_left().inverse();
+  return c;
 }
 
-slam::StereoFrame ToStereoFrame(int64_t t_ns, const sim::StereoPair& pair) {
+slam::io::StereoRectifier ToRectifier(const sim::StereoRigConfig& rig) {
+  return slam::io::StereoRectifier(ToRawCamera(rig, 0), ToRawCamera(rig, 1), Eigen::Isometry3d::Identity());
+}
+
+slam::StereoCalibration ToCalibration(const sim::StereoRigConfig& rig) { return ToRectifier(rig).calibration(); }
+
+slam::StereoFrame ToStereoFrame(int64_t t_ns, const sim::StereoPair& pair, const slam::io::StereoRectifier& rectifier) {
   slam::StereoFrame frame;
   frame.t_ns = t_ns;
-  frame.left = pair.left.image;
-  frame.right = pair.right.image;
+  frame.left = rectifier.Rectify(0, pair.left.image);
+  frame.right = rectifier.Rectify(1, pair.right.image);
   return frame;
 }
 

@@ -120,6 +120,10 @@ SlamRunResult RunSlamOnDataset(const slam::io::EurocDataset& dataset, const Slam
                                const std::function<void(int, int)>& progress) {
   const auto start = std::chrono::steady_clock::now();
   SlamRunResult run;
+  if (!dataset.imu_coverage_issue().empty()) {  // only the IMU-driven odometry cannot run without it
+    if (settings.odometry != "simulated") throw std::invalid_argument(dataset.imu_coverage_issue());
+    run.warnings.push_back(dataset.imu_coverage_issue() + " (ignored: simulated odometry does not use the IMU)");
+  }
   run.pipeline = std::make_unique<slam::Pipeline>(settings.pipeline, dataset.calibration(),
                                                   MakeOdometry(settings, dataset),
                                                   MakeMatchers(settings.pipeline.matching));

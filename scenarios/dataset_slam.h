@@ -19,6 +19,7 @@ struct SlamRunResult {
   int frames = 0;                               ///< frames given to the pipeline
   int skipped = 0;                              ///< frames the pipeline rejected
   double wall_s = 0.0;                          ///< wall-clock time of the run [s]
+  std::vector<std::string> warnings;            ///< dataset problems the run went on despite
 };
 
 /// Applies what a dataset written by `regolith simulate` says about SLAM: DIR/scenario.yaml's

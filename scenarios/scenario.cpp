@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "sim/export/ground_truth.h"
+
 namespace regolith::scenarios {
 
 const sim::Lighting& Scenario::LightingAt(double t_s) const {
@@ -23,6 +25,11 @@ bool Scenario::IsValid(std::string* why) const {
   if (!(camera_rate_hz > 0.0)) return fail("rig.rate_hz: must be > 0");
   if (!render.IsValid(&sub)) return fail("render: " + sub);
   if (!imu.IsValid(&sub)) return fail("imu: " + sub);
+  if (imu.rate_hz < camera_rate_hz) {  // preintegration needs at least one IMU sample per frame
+    return fail("imu.rate_hz: " + sim::FormatExact(imu.rate_hz) + " Hz is slower than the camera (rig.rate_hz " +
+                sim::FormatExact(camera_rate_hz) + " Hz); the IMU must sample at least once per frame");
+  }
+  if (start_epoch_ns < 0) return fail("start_epoch_ns: must be >= 0, got " + std::to_string(start_epoch_ns));
   if (!path.IsValid(&sub)) return fail("path: " + sub);
   if (lighting.empty()) return fail("lighting: at least one pass is required");
   if (lighting.front().from_s != 0.0) return fail("lighting[0].from_s: must be 0");

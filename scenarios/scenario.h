@@ -33,6 +33,9 @@ struct Scenario {
   std::string name = "unnamed";
   std::string source_file;          ///< the YAML this was read from
   uint64_t seed = 42;               ///< master seed of every random stream [-]
+  /// Unix-epoch time of the first frame [ns]: every output stamp is this plus the sequence time,
+  /// as in real EuRoC data (readers parse file names as stamps, and 0.png breaks some of them).
+  int64_t start_epoch_ns = 1700000000000000000;  // 2023-11-14 22:13:20 UTC
   terrain::TerrainConfig terrain;   ///< preset defaults + overrides
   sim::StereoRigConfig rig;
   double camera_rate_hz = 10.0;     ///< stereo frame rate [Hz]

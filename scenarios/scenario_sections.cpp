@@ -236,6 +236,13 @@ sim::RenderConfig ParseRender(MapReader m, uint64_t seed) {
   s.Get("gamma", &c.sensor.gamma, Bound::Positive());
   s.Get("vignetting", &c.sensor.vignetting, Bound::Closed(0.0, 1.0));
   s.Get("noise", &c.sensor.noise);
+  s.Get("mtf50_cycles_px", &c.sensor.mtf50_cycles_px, Bound::Closed(0.0, 0.5));
+  s.Get("saturation_time_s", &c.sensor.saturation_time_s, Bound::Positive());
+  s.Get("min_exposure_s", &c.sensor.min_exposure_s, Bound::Positive());
+  s.Get("max_exposure_s", &c.sensor.max_exposure_s, Bound::Closed(1e-6, 1.0));
+  s.Get("exposure_time_constant_s", &c.sensor.exposure_time_constant_s, Bound::NonNegative());
+  s.Get("motion_blur", &c.sensor.motion_blur);
+  s.Get("motion_blur_max_taps", &c.sensor.motion_blur_max_taps, Bound{2, 256});
   s.Finish();
   m.Finish();
   return c;
@@ -268,6 +275,19 @@ sim::PathConfig ParsePath(MapReader m) {
   m.Get("track_m", &c.track_m, Bound::Positive());
   m.Get("body_height_m", &c.body_height_m, Bound::NonNegative());
   m.Get("smoothing_m", &c.smoothing_m, Bound::Positive());
+  MapReader v = m.Child("vibration");  // ride vibration (sim/motion/vibration.h)
+  v.Get("enabled", &c.vibration.enabled);
+  v.GetDeg("roll_pitch_rms_deg", &c.vibration.roll_pitch_rms_rad, Bound::Closed(0.0, 5.0));
+  v.GetDeg("yaw_rms_deg", &c.vibration.yaw_rms_rad, Bound::Closed(0.0, 5.0));
+  v.Get("vertical_rms_m", &c.vibration.vertical_rms_m, Bound::Closed(0.0, 0.1));
+  v.Get("band_min_hz", &c.vibration.band_min_hz, Bound::Positive());
+  v.Get("band_max_hz", &c.vibration.band_max_hz, Bound::Closed(1e-3, 100.0));
+  v.Get("reference_speed_mps", &c.vibration.reference_speed_mps, Bound::Positive());
+  v.Get("roughness_scale", &c.vibration.roughness_scale, Bound::NonNegative());
+  v.Get("components", &c.vibration.components, Bound{1, 1024});
+  if (!(c.vibration.band_max_hz > c.vibration.band_min_hz))
+    v.Fail("band_max_hz", "must be > band_min_hz (" + std::to_string(c.vibration.band_min_hz) + ")");
+  v.Finish();
   const YAML::Node segments = m.Raw("segments");
   if (!segments.IsDefined() || !segments.IsSequence() || segments.size() == 0) {
     m.Fail("segments", "must be a non-empty list of path segments");

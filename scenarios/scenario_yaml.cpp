@@ -88,6 +88,7 @@ Scenario ParseRoot(YAML::Node root, const std::string& file, const LoadOptions& 
   s.source_file = file;
   m.Get("name", &s.name);
   m.Get("seed", &s.seed);
+  m.Get("start_epoch_ns", &s.start_epoch_ns, Bound::Closed(0, 4e18));  // + a sequence fits int64
   s.terrain = detail::ParseTerrain(m.Child("terrain"), s.seed);
   detail::ParseRig(m.Child("rig"), &s.rig, &s.camera_rate_hz);
   s.render = detail::ParseRender(m.Child("render"), s.seed);

@@ -108,9 +108,14 @@ void EmitRigRenderImu(YAML::Emitter& out, const Scenario& s) {
   out << YAML::Key << "noise" << YAML::Value << r.sensor.noise;
   for (auto [k, v] : {std::pair{"exposure", r.sensor.exposure}, {"full_well_e", r.sensor.full_well_e},
                       {"read_noise_e", r.sensor.read_noise_e}, {"gamma", r.sensor.gamma},
-                      {"vignetting", r.sensor.vignetting}}) {
+                      {"vignetting", r.sensor.vignetting}, {"mtf50_cycles_px", r.sensor.mtf50_cycles_px},
+                      {"saturation_time_s", r.sensor.saturation_time_s}, {"min_exposure_s", r.sensor.min_exposure_s},
+                      {"max_exposure_s", r.sensor.max_exposure_s},
+                      {"exposure_time_constant_s", r.sensor.exposure_time_constant_s}}) {
     out << YAML::Key << k << YAML::Value << Num(v);
   }
+  out << YAML::Key << "motion_blur" << YAML::Value << r.sensor.motion_blur;
+  out << YAML::Key << "motion_blur_max_taps" << YAML::Value << r.sensor.motion_blur_max_taps;
   out << YAML::EndMap << YAML::EndMap;
   const auto& i = s.imu;
   out << YAML::Key << "imu" << YAML::Value << YAML::BeginMap;
@@ -174,6 +179,17 @@ void EmitPathLighting(YAML::Emitter& out, const Scenario& s) {
                       {"smoothing_m", p.smoothing_m}}) {
     out << YAML::Key << k << YAML::Value << Num(v);
   }
+  const auto& vib = p.vibration;
+  out << YAML::Key << "vibration" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "enabled" << YAML::Value << vib.enabled;
+  out << YAML::Key << "roll_pitch_rms_deg" << YAML::Value << Deg(vib.roll_pitch_rms_rad);
+  out << YAML::Key << "yaw_rms_deg" << YAML::Value << Deg(vib.yaw_rms_rad);
+  for (auto [k, v] : {std::pair{"vertical_rms_m", vib.vertical_rms_m}, {"band_min_hz", vib.band_min_hz},
+                      {"band_max_hz", vib.band_max_hz}, {"reference_speed_mps", vib.reference_speed_mps},
+                      {"roughness_scale", vib.roughness_scale}}) {
+    out << YAML::Key << k << YAML::Value << Num(v);
+  }
+  out << YAML::Key << "components" << YAML::Value << vib.components << YAML::EndMap;
   out << YAML::Key << "segments" << YAML::Value << YAML::BeginSeq;
   for (const auto& g : p.segments) EmitSegment(out, g);
   out << YAML::EndSeq << YAML::EndMap;
@@ -204,6 +220,7 @@ std::string ScenarioToYaml(const Scenario& s) {
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << s.name;
   out << YAML::Key << "seed" << YAML::Value << s.seed;
+  out << YAML::Key << "start_epoch_ns" << YAML::Value << s.start_epoch_ns;
   EmitTerrain(out, s.terrain);
   EmitRigRenderImu(out, s);
   EmitPathLighting(out, s);

@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_invoke.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -170,6 +171,11 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   WriteScenarioYaml(effective, out_dir + "/scenario.yaml");
   WriteTextFile(out_dir + "/orbslam3_stereo_inertial.yaml",
                 sim::OrbSlam3SettingsText(s.rig, s.camera_rate_hz, s.imu));
+  if (std::round(s.camera_rate_hz) != s.camera_rate_hz) {
+    result.notices.push_back("orbslam3_stereo_inertial.yaml: Camera.fps " +
+                             std::to_string(std::max(1LL, std::llround(s.camera_rate_hz))) + " is the camera rate " +
+                             sim::FormatExact(s.camera_rate_hz) + " Hz rounded (ORB-SLAM3 reads an integer)");
+  }
   time.write_s += Since(t0);
 
   sim::FrameOverlap overlap(s.rig.Camera(), options.overlap);
@@ -190,15 +196,18 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
     const sim::StereoPair pair = renderer.Render(body.T_world_body, exposure, lighting, k);
     auto_exposure.Update(pair.metered_exposure_s, 1.0 / s.camera_rate_hz);
     time.render_s += Since(t0);
-    WriteFrame(t_ns, pair, sinks, &time);
-    frame_t_ns.push_back(t_ns);
+    WriteFrame(s.start_epoch_ns + t_ns, pair, sinks, &time);
+    frame_t_ns.push_back(s.start_epoch_ns + t_ns);
     frame_T_world_body.push_back(body.T_world_body);
     if (progress) progress(k + 1, frames);
   }
 
   t0 = Clock::now();
+  std::vector<sim::GroundTruthState> truth = GroundTruthStates(trajectory, imu);  // at sequence times
+  for (auto& m : imu) m.t_ns += s.start_epoch_ns;  // every output stamp is epoch + sequence time
+  for (auto& g : truth) g.t_ns += s.start_epoch_ns;
   euroc.WriteImu(imu);
-  euroc.WriteGroundTruth(GroundTruthStates(trajectory, imu));
+  euroc.WriteGroundTruth(truth);
   euroc.WriteTimestamps(out_dir + "/timestamps.txt");
   sim::WriteTumTrajectory(out_dir + "/groundtruth.tum", frame_t_ns, frame_T_world_body);
   time.write_s += Since(t0);
