@@ -29,7 +29,8 @@ bool Scenario::IsValid(std::string* why) const {
     return fail("imu.rate_hz: " + sim::FormatExact(imu.rate_hz) + " Hz is slower than the camera (rig.rate_hz " +
                 sim::FormatExact(camera_rate_hz) + " Hz); the IMU must sample at least once per frame");
   }
-  if (start_epoch_ns < 0) return fail("start_epoch_ns: must be >= 0, got " + std::to_string(start_epoch_ns));
+  if (start_epoch_ns < 0 || start_epoch_ns > kMaxStartEpochNs)
+    return fail("start_epoch_ns: must be an integer in [0, " + std::to_string(kMaxStartEpochNs) + "] ns");
   if (!path.IsValid(&sub)) return fail("path: " + sub);
   if (lighting.empty()) return fail("lighting: at least one pass is required");
   if (lighting.front().from_s != 0.0) return fail("lighting[0].from_s: must be 0");

@@ -29,13 +29,16 @@ struct Sweep {
   bool empty() const { return key.empty(); }
 };
 
+/// Largest start_epoch_ns [ns] (year 2096): epoch + sequence time stays far inside int64.
+inline constexpr int64_t kMaxStartEpochNs = 4000000000000000000;
+
 struct Scenario {
   std::string name = "unnamed";
   std::string source_file;          ///< the YAML this was read from
   uint64_t seed = 42;               ///< master seed of every random stream [-]
   /// Unix-epoch time of the first frame [ns]: every output stamp is this plus the sequence time,
   /// as in real EuRoC data (readers parse file names as stamps, and 0.png breaks some of them).
-  int64_t start_epoch_ns = 1700000000000000000;  // 2023-11-14 22:13:20 UTC
+  int64_t start_epoch_ns = 1700000000000000000;  // 2023-11-14 22:13:20 UTC, in [0, kMaxStartEpochNs]
   terrain::TerrainConfig terrain;   ///< preset defaults + overrides
   sim::StereoRigConfig rig;
   double camera_rate_hz = 10.0;     ///< stereo frame rate [Hz]

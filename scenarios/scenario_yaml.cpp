@@ -88,7 +88,9 @@ Scenario ParseRoot(YAML::Node root, const std::string& file, const LoadOptions& 
   s.source_file = file;
   m.Get("name", &s.name);
   m.Get("seed", &s.seed);
-  m.Get("start_epoch_ns", &s.start_epoch_ns, Bound::Closed(0, 4e18));  // + a sequence fits int64
+  uint64_t epoch_ns = static_cast<uint64_t>(s.start_epoch_ns);
+  m.Get("start_epoch_ns", &epoch_ns);  // a non-negative integer, read like the seed
+  s.start_epoch_ns = epoch_ns <= uint64_t{kMaxStartEpochNs} ? static_cast<int64_t>(epoch_ns) : -1;  // -1: IsValid names it
   s.terrain = detail::ParseTerrain(m.Child("terrain"), s.seed);
   detail::ParseRig(m.Child("rig"), &s.rig, &s.camera_rate_hz);
   s.render = detail::ParseRender(m.Child("render"), s.seed);
