@@ -64,6 +64,9 @@ struct RenderConfig {
   int soft_shadow_samples = 8;    ///< sun-map rays per vertex when the sun has an angular radius [-]
   SensorConfig sensor;
   uint64_t seed = 42;             ///< noise seed; frame noise derives from (seed, frame, camera)
+  /// Smooth normals, sub-grid micro-relief and footprint-limited albedo (issue 12); false =
+  /// Embree's facet normals and full albedo detail, the earlier look, kept for A/B benches.
+  bool smooth_shading = true;
   bool IsValid(std::string* why) const;
 };
 

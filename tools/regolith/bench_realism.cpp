@@ -31,6 +31,7 @@ struct RealismArgs {
   uint64_t seed = 42;
   double size_m = 40.0;
   std::string brdf = "hapke";
+  bool flat_shading = false;
 };
 
 struct Figures {
@@ -86,6 +87,7 @@ int Run(const RealismArgs& a) {
     sim::RenderConfig config;
     config.brdf = sim::ParseBrdf(a.brdf);
     config.seed = a.seed;
+    config.smooth_shading = !a.flat_shading;
     const sim::StereoRigConfig rig;
     const sim::StereoRenderer renderer(t, rig, config);
     for (double el : a.elevations_deg) {
@@ -119,6 +121,7 @@ const regolith::tools::BenchRegistrar kRealism{
       sub.add_option("--seed", a->seed, "terrain seed")->capture_default_str();
       sub.add_option("--size", a->size_m, "terrain side [m]")->capture_default_str();
       sub.add_option("--brdf", a->brdf, "lambert | oren_nayar | lommel_seeliger | hapke")->capture_default_str();
+      sub.add_flag("--flat-shading", a->flat_shading, "facet normals, no micro-relief, full albedo detail (the look before issue 12)");
       return [a] { return Run(*a); };
     }};
 

@@ -40,8 +40,9 @@ std::vector<Eigen::Isometry3d> Drive(const terrain::Terrain& t, int frames) {
   return poses;
 }
 
-sim::RenderConfig Config(const BenchArgs& a, sim::ShadowMode mode) {
+sim::RenderConfig Config(const BenchArgs& a, sim::ShadowMode mode, bool smooth = true) {
   sim::RenderConfig config;
+  config.smooth_shading = smooth;
   config.samples_per_pixel = a.spp;
   config.shadows = mode;
   config.seed = a.seed;
@@ -57,18 +58,21 @@ int64_t CastBarePair(const sim::RayScene& scene, const sim::StereoRigConfig& rig
 }
 
 struct Timing {
-  double bare_s = 0.0, map_s = 0.0, rays_s = 0.0;  // summed wall time over the frames
+  double bare_s = 0.0, map_s = 0.0, rays_s = 0.0, flat_s = 0.0;  // summed wall time over the frames
 };
 
-/// Frames interleave the three variants, so load from other processes hits all of them alike.
+/// Frames interleave the four variants, so load from other processes hits all of them alike.
+/// flat_renderer: the sun-map renderer with facet shading (RenderConfig::smooth_shading off).
 Timing TimeInterleaved(const sim::RayScene& scene, const sim::StereoRenderer& map_renderer,
-                       const sim::StereoRenderer& ray_renderer, const sim::Lighting& sun,
+                       const sim::StereoRenderer& ray_renderer, const sim::StereoRenderer& flat_renderer,
+                       const sim::Lighting& sun,
                        const std::vector<Eigen::Isometry3d>& poses, int64_t* lit) {
   const sim::StereoRigConfig& rig = map_renderer.rig();
   const Eigen::Vector3f l = sun.SunDirectionWorld().cast<float>();
   CastBarePair(scene, rig, l, poses[0]);  // warm-up of every path
   map_renderer.Render(poses[0], sun, 0);
   ray_renderer.Render(poses[0], sun, 0);
+  flat_renderer.Render(poses[0], sun, 0);
   Timing t;
   for (size_t i = 0; i < poses.size(); ++i) {
     const auto t0 = Clock::now();
@@ -78,6 +82,8 @@ Timing TimeInterleaved(const sim::RayScene& scene, const sim::StereoRenderer& ma
     const auto t2 = Clock::now();
     ray_renderer.Render(poses[i], sun, static_cast<int64_t>(i));
     const auto t3 = Clock::now();
+    flat_renderer.Render(poses[i], sun, static_cast<int64_t>(i));
+    t.flat_s += Seconds(t3, Clock::now());
     t.bare_s += Seconds(t0, t1);
     t.map_s += Seconds(t1, t2);
     t.rays_s += Seconds(t2, t3);
@@ -109,11 +115,12 @@ int Run(const BenchArgs& a) {
   const double bvh_s = Seconds(b0, Clock::now());
   const sim::StereoRenderer map_renderer(t, rig, Config(a, sim::ShadowMode::kSunMap));
   const sim::StereoRenderer ray_renderer(t, rig, Config(a, sim::ShadowMode::kRays));
+  const sim::StereoRenderer flat_renderer(t, rig, Config(a, sim::ShadowMode::kSunMap, false));
   const auto m0 = Clock::now();
   map_renderer.PrepareLighting(sun);
   const double sun_map_s = Seconds(m0, Clock::now());
   int64_t lit = 0;
-  const Timing tm = TimeInterleaved(scene, map_renderer, ray_renderer, sun, poses, &lit);
+  const Timing tm = TimeInterleaved(scene, map_renderer, ray_renderer, flat_renderer, sun, poses, &lit);
   const double n = a.frames, pixels = 2.0 * rig.width * rig.height * n;
   std::cout << "preset: " << a.preset << "\nframes: " << a.frames << "\nimage: " << rig.width << "x" << rig.height
             << "\nspp: " << a.spp << "\nground_triangles: " << scene.ground_triangles()
@@ -124,6 +131,9 @@ int Run(const BenchArgs& a) {
             << "\nstereo_pairs_per_s: " << n / tm.map_s
             << "\nratio_vs_bare_embree: " << tm.bare_s / tm.map_s
             << "\nstereo_pairs_per_s_incl_one_sun_map: " << n / (tm.map_s + sun_map_s)
+            << "\nflat_shading_pairs_per_s: " << n / tm.flat_s
+            << "\nflat_shading_ratio_vs_bare_embree: " << tm.bare_s / tm.flat_s
+            << "\nsmooth_vs_flat_shading_time_ratio: " << tm.map_s / tm.flat_s
             << "\nexact_shadow_rays_pairs_per_s: " << n / tm.rays_s
             << "\nexact_shadow_rays_ratio_vs_bare_embree: " << tm.bare_s / tm.rays_s
             << "\nlit_fraction: " << lit / pixels << "\nalbedo_ns_per_call_1_thread: " << AlbedoNsPerCall(t) << "\n";

@@ -25,6 +25,7 @@ struct RenderArgs {
   std::string brdf = "hapke";
   int spp = 1;
   std::string shadows = "map";
+  bool flat_shading = false;
   std::string out;
 };
 
@@ -41,6 +42,7 @@ int Run(const RenderArgs& a) {
   config.brdf = sim::ParseBrdf(a.brdf);
   config.samples_per_pixel = a.spp;
   config.seed = a.seed;
+  config.smooth_shading = !a.flat_shading;
   config.shadows = a.shadows == "map" ? sim::ShadowMode::kSunMap : sim::ShadowMode::kRays;
   if (!config.IsValid(&why)) throw std::invalid_argument(why);
   terrain::TerrainConfig tc = terrain::MakePresetConfig(terrain::ParsePreset(a.preset), a.seed, a.size_m);
@@ -85,6 +87,7 @@ const regolith::tools::CommandRegistrar kRender{
       sub.add_option("--spp", a->spp, "samples per pixel (1, 4, 9, ...)")->capture_default_str();
       sub.add_option("--shadows", a->shadows, "map (sun-visibility map) | rays (a shadow ray per sample)")
           ->capture_default_str();
+      sub.add_flag("--flat-shading", a->flat_shading, "facet normals, no micro-relief, full albedo detail (the look before issue 12)");
       sub.add_option("--out", a->out, "output folder")->required();
       return [a] { return Run(*a); };
     }};
