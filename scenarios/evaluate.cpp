@@ -1,0 +1,174 @@
+#include "scenarios/evaluate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "slam/io/euroc_reader.h"
+#include "slam/io/time_stamp.h"
+#include "slam/metrics/pose_error.h"
+
+namespace regolith::scenarios {
+namespace {
+
+using slam::io::StampedPose;
+constexpr double kDeg = 180.0 / M_PI;
+
+std::ifstream Open(const std::string& path) {
+  std::ifstream is(path);
+  if (!is) throw std::runtime_error(path + ": cannot open");
+  return is;
+}
+
+// A stamp in seconds, or integer nanoseconds (16 digits or more without a decimal point).
+int64_t ParseStamp(const std::string& text, const std::string& where) {
+  if (text.find('.') == std::string::npos && text.size() >= 16) {
+    try {
+      size_t used = 0;
+      const long long ns = std::stoll(text, &used);
+      if (used == text.size()) return ns;
+    } catch (const std::exception&) {
+    }
+    throw std::runtime_error(where + ": time stamp '" + text + "' is not an integer of nanoseconds");
+  }
+  return slam::io::ParseSecondsText(text, where);
+}
+
+Eigen::Isometry3d PoseOf(double x, double y, double z, const Eigen::Quaterniond& q) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = q.normalized().toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  return T;
+}
+
+std::vector<StampedPose> ReadEurocCsv(const std::string& path) {
+  std::ifstream is = Open(path);
+  std::vector<StampedPose> poses;
+  std::string text;
+  for (int line = 1; std::getline(is, text); ++line) {
+    if (text.empty() || text[0] == '#') continue;
+    std::replace(text.begin(), text.end(), ',', ' ');
+    std::istringstream ss(text);
+    long long t = 0;
+    double x, y, z, qw, qx, qy, qz;
+    if (!(ss >> t >> x >> y >> z >> qw >> qx >> qy >> qz)) {
+      throw std::runtime_error(path + ":" + std::to_string(line) + ": expected 't_ns, x, y, z, qw, qx, qy, qz'");
+    }
+    poses.push_back({t, PoseOf(x, y, z, Eigen::Quaterniond(qw, qx, qy, qz))});
+  }
+  return poses;
+}
+
+std::vector<StampedPose> ReadKitti(const std::string& path, const std::string& dataset_dir) {
+  const std::string times_path = dataset_dir + "/kitti/times.txt";
+  std::ifstream times = Open(times_path);
+  std::vector<int64_t> stamps;
+  std::string text;
+  for (int line = 1; std::getline(times, text); ++line) {
+    if (!text.empty()) stamps.push_back(slam::io::ParseSecondsText(text, times_path + ":" + std::to_string(line)));
+  }
+  // KITTI poses are left-camera poses in the first camera's frame: T_b0_bi = T_bc · P_i · T_bc⁻¹.
+  const Eigen::Isometry3d T_body_cam = slam::io::EurocDataset::Open(dataset_dir).calibration().T_body_cam;
+  std::ifstream is = Open(path);
+  std::vector<StampedPose> poses;
+  for (int line = 1; std::getline(is, text); ++line) {
+    if (text.empty()) continue;
+    std::istringstream ss(text);
+    Eigen::Matrix4d P = Eigen::Matrix4d::Identity();
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 4; ++c)
+        if (!(ss >> P(r, c))) throw std::runtime_error(path + ":" + std::to_string(line) + ": expected 12 numbers");
+    if (static_cast<size_t>(line) > stamps.size()) {
+      throw std::runtime_error(path + ":" + std::to_string(line) + ": more poses than " + times_path + " has stamps");
+    }
+    Eigen::Isometry3d T(P);
+    poses.push_back({stamps[line - 1], T_body_cam * T * T_body_cam.inverse()});
+  }
+  return poses;
+}
+
+}  // namespace
+
+std::vector<StampedPose> ReadTumAnyStamp(const std::string& path) {
+  std::ifstream is = Open(path);
+  std::vector<StampedPose> poses;
+  std::string text;
+  for (int line = 1; std::getline(is, text); ++line) {
+    if (text.empty() || text[0] == '#') continue;
+    std::istringstream ss(text);
+    std::string stamp;
+    double x, y, z, qx, qy, qz, qw;
+    const std::string where = path + ":" + std::to_string(line);
+    if (!(ss >> stamp >> x >> y >> z >> qx >> qy >> qz >> qw)) {
+      throw std::runtime_error(where + ": expected 8 numbers 't x y z qx qy qz qw'");
+    }
+    poses.push_back({ParseStamp(stamp, where), PoseOf(x, y, z, Eigen::Quaterniond(qw, qx, qy, qz))});
+  }
+  return poses;
+}
+
+std::vector<StampedPose> ReadTrajectory(const std::string& path, const std::string& format,
+                                        const std::string& dataset_dir) {
+  if (format == "tum") return ReadTumAnyStamp(path);
+  if (format == "euroc") return ReadEurocCsv(path);
+  if (format == "kitti") return ReadKitti(path, dataset_dir);
+  throw std::invalid_argument("--format: '" + format + "' is not one of tum, euroc, kitti");
+}
+
+std::vector<StampedPose> ReadDatasetGroundTruth(const std::string& dataset_dir) {
+  if (std::filesystem::exists(dataset_dir + "/groundtruth.tum")) return ReadTumAnyStamp(dataset_dir + "/groundtruth.tum");
+  const slam::io::EurocDataset dataset = slam::io::EurocDataset::Open(dataset_dir);
+  if (!dataset.has_ground_truth()) throw std::runtime_error(dataset_dir + ": the dataset has no ground truth");
+  std::vector<StampedPose> gt;
+  for (const auto& g : dataset.ground_truth()) gt.push_back({g.t_ns, g.T_world_body});
+  return gt;
+}
+
+void Associate(const std::vector<StampedPose>& est, const std::vector<StampedPose>& gt, double max_diff_s,
+               std::vector<Eigen::Isometry3d>* est_out, std::vector<Eigen::Isometry3d>* gt_out) {
+  std::vector<StampedPose> sorted = gt;
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
+  const int64_t max_ns = static_cast<int64_t>(std::llround(max_diff_s * 1e9));
+  for (const auto& e : est) {
+    auto it = std::lower_bound(sorted.begin(), sorted.end(), e.t_ns,
+                               [](const StampedPose& p, int64_t t) { return p.t_ns < t; });
+    const StampedPose* best = nullptr;
+    if (it != sorted.end()) best = &*it;
+    if (it != sorted.begin() && (!best || e.t_ns - (it - 1)->t_ns < best->t_ns - e.t_ns)) best = &*(it - 1);
+    if (!best || std::llabs(best->t_ns - e.t_ns) > max_ns) continue;
+    est_out->push_back(e.T_world_body);
+    gt_out->push_back(best->T_world_body);
+  }
+}
+
+nlohmann::json EvaluateTrajectory(const std::string& dataset_dir, const std::string& trajectory_path,
+                                  const std::string& loops_csv, const EvaluateOptions& options) {
+  const std::vector<StampedPose> est = ReadTrajectory(trajectory_path, options.format, dataset_dir);
+  const std::vector<StampedPose> gt = ReadDatasetGroundTruth(dataset_dir);
+  std::vector<Eigen::Isometry3d> e, g;
+  Associate(est, gt, options.max_time_difference_s, &e, &g);
+  if (e.size() < 3) {
+    throw std::runtime_error(trajectory_path + ": only " + std::to_string(e.size()) + " of " +
+                             std::to_string(est.size()) + " poses have a ground-truth stamp within " +
+                             std::to_string(options.max_time_difference_s) + " s (need 3)");
+  }
+  nlohmann::json j;
+  j["dataset"] = dataset_dir;
+  j["trajectory"] = trajectory_path;
+  j["format"] = options.format;
+  j["poses"] = est.size();
+  j["associated"] = e.size();
+  j["ate_rmse_m"] = slam::AteRmse(e, g);
+  for (const auto& [name, d] : {std::pair<const char*, double>{"rpe_1m", 1.0}, {"rpe_5m", 5.0}}) {
+    const slam::RpeResult r = slam::RpeOverDistance(e, g, d);
+    j[name] = {{"translation_rmse_m", r.translation_rmse_m}, {"rotation_rmse_deg", r.rotation_rmse_rad * kDeg},
+               {"count", r.count}};
+  }
+  if (!loops_csv.empty()) j["loops"] = EvaluateFrameLoops(dataset_dir, loops_csv, options);
+  return j;
+}
+
+}  // namespace regolith::scenarios

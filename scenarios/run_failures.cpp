@@ -1,0 +1,143 @@
+#include "scenarios/run_failures.h"
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+
+#include "slam/io/output_writers.h"
+
+namespace regolith::scenarios {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+struct Case {
+  const slam::PairTruth* truth = nullptr;
+  std::string kind;  ///< "missed" | "false"
+};
+
+// The keyframe pair whose cameras are closest in the ground-truth world (position + 1 m per rad).
+std::pair<const slam::Keyframe*, const slam::Keyframe*> ClosestKeyframes(const slam::Submap& q, const slam::Submap& m,
+                                                                         const Eigen::Isometry3d& T_wq,
+                                                                         const Eigen::Isometry3d& T_wm) {
+  std::pair<const slam::Keyframe*, const slam::Keyframe*> best{nullptr, nullptr};
+  double best_cost = 1e300;
+  for (const auto& a : q.keyframes) {
+    for (const auto& b : m.keyframes) {
+      const Eigen::Isometry3d A = T_wq * a.T_submap_kf, B = T_wm * b.T_submap_kf;
+      const double angle = Eigen::AngleAxisd(A.linear().transpose() * B.linear()).angle();
+      const double cost = (A.translation() - B.translation()).norm() + angle;
+      if (cost < best_cost) best = {&a, &b}, best_cost = cost;
+    }
+  }
+  return best;
+}
+
+void WriteKeyframePair(const slam::Keyframe* a, const slam::Keyframe* b, const std::string& path) {
+  if (!a || !b || a->image.empty() || b->image.empty()) return;
+  cv::Mat right = b->image;
+  if (right.rows != a->image.rows) cv::resize(b->image, right, a->image.size());
+  cv::Mat pair;
+  cv::hconcat(a->image, right, pair);
+  if (!cv::imwrite(path, pair)) throw std::runtime_error(path + ": cannot write");
+}
+
+void WriteClouds(const slam::Submap& q, const slam::Submap& m, const Eigen::Isometry3d& T_wq,
+                 const Eigen::Isometry3d& T_wm, const std::string& path) {
+  std::vector<slam::io::ColoredPoint> points;
+  for (const auto& [s, T, grey] : {std::make_tuple(&q, T_wq, 60), std::make_tuple(&m, T_wm, 200)}) {
+    if (!s->cloud) continue;
+    const Eigen::Isometry3f Tf = T.template cast<float>();
+    for (const auto& p : s->cloud->points) points.push_back({Tf * p.getVector3fMap(), uint8_t(grey)});
+  }
+  slam::io::WritePly(path, points);
+}
+
+void WriteWhy(const Case& c, const slam::BackEnd& back_end, const StrategyMetrics& m, const std::string& path) {
+  std::ofstream os(path);
+  const slam::PairTruth& t = *c.truth;
+  os << (c.kind == "false" ? "false constraint" : "missed loop") << ": query submap " << t.query_id << ", match submap "
+     << t.match_id << " (strategy " << m.strategy << ")\n";
+  os << "ground-truth overlap " << t.overlap << (t.should_match ? " (should match)" : " (should not match)") << "\n";
+  bool queued = false;
+  const auto& records = back_end.constraints();
+  for (size_t i = 0; i < records.size(); ++i) {
+    const auto& r = records[i];
+    if (r.query_id != t.query_id || r.match_id != t.match_id) continue;
+    if (!queued) {
+      const slam::ConstraintError e = slam::RelativeError(r.prior.T, t.T_query_match_gt);
+      os << "queued with candidate score " << r.overlap_score << "; prior error " << e.position_m << " m, "
+         << e.angle_rad * kDeg << " deg; prior 1-sigma translation "
+         << std::sqrt(std::max(0.0, r.prior.cov.bottomRightCorner<3, 3>().trace())) << " m\n";
+      queued = true;
+    }
+    os << "  " << r.modality << ": ";
+    if (r.accepted) {
+      const slam::ConstraintError e = slam::RelativeError(r.T_query_match, t.T_query_match_gt);
+      os << "accepted, " << (m.constraint_correct[i] ? "correct" : "WRONG") << ": error " << e.position_m << " m, "
+         << e.angle_rad * kDeg << " deg\n";
+    } else {
+      os << "rejected: " << r.reason << "\n";
+    }
+  }
+  if (!queued) os << "never queued: the candidate queue did not propose this pair (a queue miss)\n";
+  if (!os) throw std::runtime_error(path + ": cannot write");
+}
+
+std::vector<Case> CasesOf(const StrategyMetrics& m, const std::vector<slam::PairTruth>& truth) {
+  std::set<std::pair<int64_t, int64_t>> correct, wrong;
+  for (size_t i = 0; i < m.constraints.size(); ++i) {
+    const auto& c = m.constraints[i];
+    if (!c.accepted) continue;
+    (m.constraint_correct[i] ? correct : wrong).insert({c.query_id, c.match_id});
+  }
+  std::vector<Case> cases;
+  for (const auto& t : truth) {
+    const std::pair<int64_t, int64_t> key{t.query_id, t.match_id};
+    if (wrong.count(key)) cases.push_back({&t, "false"});
+    else if (t.should_match && !correct.count(key)) cases.push_back({&t, "missed"});
+  }
+  return cases;
+}
+
+}  // namespace
+
+int WriteFailureCases(const ScenarioRunResult& run, const RunEvaluation& e, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  std::map<int64_t, Eigen::Isometry3d> gt;
+  for (const auto& p : run.ground_truth) gt[p.t_ns] = p.T_world_body;
+  const std::vector<Eigen::Isometry3d> origins = GroundTruthOrigins(run.submaps, gt);
+  std::ofstream index(dir + "/index.md");
+  index << "| case | kind | overlap | why |\n|---|---|---|---|\n";
+  int count = 0;
+  for (size_t k = 0; k < run.strategies.size(); ++k) {
+    const StrategyRun& s = run.strategies[k];
+    if (!s.back_end || s.strategy == slam::MatchingStrategy::kNone) continue;
+    for (const Case& c : CasesOf(e.strategies[k], e.truth)) {
+      const std::string name =
+          s.name + "_q" + std::to_string(c.truth->query_id) + "_m" + std::to_string(c.truth->match_id);
+      const std::string folder = dir + "/" + name;
+      std::filesystem::create_directories(folder);
+      const slam::Submap& q = *run.submaps.at(c.truth->query_id);
+      const slam::Submap& m = *run.submaps.at(c.truth->match_id);
+      const Eigen::Isometry3d& T_wq = origins.at(c.truth->query_id);
+      const Eigen::Isometry3d& T_wm = origins.at(c.truth->match_id);
+      const auto kfs = ClosestKeyframes(q, m, T_wq, T_wm);
+      WriteKeyframePair(kfs.first, kfs.second, folder + "/keyframes.png");
+      WriteClouds(q, m, T_wq, T_wm, folder + "/clouds.ply");
+      WriteWhy(c, *s.back_end, e.strategies[k], folder + "/why.txt");
+      index << "| [" << name << "](" << name << "/why.txt) | " << c.kind << " | " << c.truth->overlap << " | ![](" << name
+            << "/keyframes.png) |\n";
+      ++count;
+    }
+  }
+  return count;
+}
+
+}  // namespace regolith::scenarios

@@ -1,0 +1,17 @@
+#pragma once
+// OUT/failures/ of `regolith run` (issue 9): for every pair that should have matched but was
+// not recalled, and for every false constraint, per strategy with matchers, a folder
+// <strategy>_q<Q>_m<M>/ with the two closest keyframes side by side (keyframes.png), both submap
+// clouds in the ground-truth world frame (clouds.ply: query grey 60, match grey 200) and
+// why.txt (overlap, prior and its error, the rejection reasons per modality); index.md lists them.
+#include <string>
+
+#include "scenarios/run_metrics.h"
+#include "scenarios/scenario_run.h"
+
+namespace regolith::scenarios {
+
+/// Writes the failure cases; returns how many. Throws naming a file that cannot be written.
+int WriteFailureCases(const ScenarioRunResult& run, const RunEvaluation& evaluation, const std::string& dir);
+
+}  // namespace regolith::scenarios

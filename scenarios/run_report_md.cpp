@@ -1,0 +1,109 @@
+// report.md of `regolith run`: the paper-style table, the loop table, expectations, figures.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "scenarios/run_report.h"
+
+namespace regolith::scenarios {
+namespace {
+
+using Json = nlohmann::json;
+
+const char* const kStrategies[] = {"none", "3d", "kf", "both"};
+const char* const kColumns[] = {"No matches", "3D", "KF", "3D+KF"};
+
+std::string Cell(const Json& report, const char* strategy, const char* key, const char* format) {
+  if (!report["strategies"].contains(strategy)) return "not run";
+  const Json& s = report["strategies"][strategy];
+  if (!s.value("available", false)) return "unavailable";
+  if (!s.contains(key)) return "–";
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), format, s[key].get<double>());
+  return buf;
+}
+
+std::string Number(double v, const char* format) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), format, v);
+  return buf;
+}
+
+}  // namespace
+
+std::string PaperTableMarkdown(const Json& report) {
+  std::ostringstream md;
+  md << "| |";
+  for (const char* c : kColumns) md << ' ' << c << " |";
+  md << "\n|---|---|---|---|---|\n";
+  const std::pair<const char*, const char*> rows[] = {
+      {"RMSE pos [m]", "rmse_pos_m"}, {"RMSE z [m]", "rmse_z_m"}, {"RMSE angle [°]", "rmse_angle_deg"},
+      {"n_matches", "n_matches"},     {"ATE [m]", "ate_rmse_m"}};
+  for (const auto& [label, key] : rows) {
+    md << "| " << label << " |";
+    const char* format = std::string(key) == "n_matches" ? "%.0f" : "%.3f";
+    for (const char* s : kStrategies) md << ' ' << Cell(report, s, key, format) << " |";
+    md << '\n';
+  }
+  return md.str();
+}
+
+std::string LoopTableMarkdown(const Json& report) {
+  std::ostringstream md;
+  md << "| strategy | modality | should match | queued | accepted | correct | recall | precision | false "
+        "constraints | candidate recall |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const char* name : kStrategies) {
+    if (!report["strategies"].contains(name)) continue;
+    const Json& s = report["strategies"][name];
+    if (!s.value("available", false)) {
+      md << "| " << name << " | – | unavailable: " << s.value("unavailable", "") << " | | | | | | | |\n";
+      continue;
+    }
+    for (const char* modality : {"3d", "kf", "all"}) {
+      const Json& l = s["loops"][modality];
+      if (std::string(modality) != "all" && l["accepted"].get<int>() == 0 &&
+          (std::string(name) == "none" || (std::string(name) != "both" && std::string(name) != modality))) {
+        continue;  // a modality the strategy does not run
+      }
+      md << "| " << name << " | " << modality << " | " << l["should_match"] << " | " << l["queued"] << " | "
+         << l["accepted"] << " | " << l["correct"] << " | " << Number(l["loop_recall"], "%.2f") << " | "
+         << Number(l["loop_precision"], "%.2f") << " | " << l["false_constraints"] << " | "
+         << Number(l["candidate_recall"], "%.2f") << " |\n";
+    }
+  }
+  return md.str();
+}
+
+void WriteReportMarkdown(const Json& report, const std::string& out_dir) {
+  std::ofstream md(out_dir + "/report.md");
+  if (!md) throw std::runtime_error(out_dir + "/report.md: cannot open for writing");
+  md << "# regolith run: " << report["scenario"]["name"].get<std::string>()
+     << (report["scenario"]["quick"].get<bool>() ? " (quick)" : "") << "\n\n"
+     << "Scenario `" << report["scenario"]["file"].get<std::string>() << "`, seed " << report["seed"]
+     << ", odometry " << report["odometry"].get<std::string>() << ", version `" << report["version"].get<std::string>()
+     << "`. " << report["frames"] << " frames, " << report["submaps"].size() << " submaps, "
+     << report["loop_truth"]["should_match_pairs"] << " submap pairs that should match (overlap > "
+     << report["loop_truth"]["should_match_overlap"] << ").\n\n"
+     << "## Pose accuracy (per-submap-origin errors, as the paper's tables)\n\n"
+     << PaperTableMarkdown(report) << "\n## Loop closures against ground truth\n\n"
+     << "A constraint is correct within " << report["loop_truth"]["max_position_error_m"] << " m and "
+     << Number(report["loop_truth"]["max_angle_error_deg"], "%.1f") << "°.\n\n"
+     << LoopTableMarkdown(report) << "\n## Expectations (`expect:`)\n\n";
+  for (const auto& c : report["expect"]["checks"])
+    md << "- " << (c["passed"].get<bool>() ? "pass" : "**MISS**") << ": " << c["message"].get<std::string>() << '\n';
+  for (const auto& n : report["expect"]["notes"]) md << "- note: " << n.get<std::string>() << '\n';
+  if (report["expect"]["checks"].empty() && report["expect"]["notes"].empty()) md << "none\n";
+  md << "\n## Figures\n\n";
+  bool any = false;
+  for (const char* figure : {"top_view.png", "submap_error.png"}) {
+    if (!std::filesystem::exists(out_dir + "/" + figure)) continue;
+    md << "![" << figure << "](" << figure << ")\n\n";
+    any = true;
+  }
+  if (!any) md << "No figures (tools/plot_report.py did not run; see the command's output).\n";
+  if (std::filesystem::exists(out_dir + "/failures")) md << "\nFailure cases: [failures/](failures/)\n";
+}
+
+}  // namespace regolith::scenarios

@@ -1,0 +1,59 @@
+#pragma once
+// `regolith run` (issue 9): a scenario simulated in memory through the one sim->slam adapter,
+// one strategy-independent slam::FrontEnd (depth, odometry, submaps) and one slam::BackEnd per
+// matching strategy, all fed the same closed submaps, so that four strategies cost little more
+// than one. Nothing goes to disk here.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenarios/scenario.h"
+#include "scenarios/slam_config_yaml.h"
+#include "slam/io/output_writers.h"
+#include "slam/pipeline/back_end.h"
+#include "slam/pipeline/front_end.h"
+
+namespace regolith::scenarios {
+
+/// One strategy's back end, or why it could not run (its matcher is not implemented).
+struct StrategyRun {
+  slam::MatchingStrategy strategy = slam::MatchingStrategy::kNone;
+  std::string name;                        ///< "none" | "3d" | "kf" | "both"
+  std::string unavailable;                 ///< empty when the strategy ran
+  std::unique_ptr<slam::BackEnd> back_end; ///< null when unavailable
+};
+
+struct ScenarioRunTimings {
+  double simulate_s = 0.0;  ///< terrain, scene, motion and rendering [s]
+  double total_s = 0.0;     ///< the whole run [s]
+};
+
+struct ScenarioRunResult {
+  SlamSettings settings;                            ///< in effect (matching is per strategy)
+  std::string odometry_name;
+  std::vector<slam::io::StampedPose> ground_truth;  ///< exact body pose at every frame
+  std::vector<slam::io::StampedPose> odometry;      ///< raw odometry of every accepted frame
+  int frames = 0;
+  int skipped = 0;
+  std::vector<std::string> skip_reasons;            ///< the first few, for the report
+  std::vector<StrategyRun> strategies;
+  std::vector<slam::SubmapPtr> submaps;             ///< closed submaps, shared by every back end
+  slam::FrontEndTimings front_end_timings;
+  ScenarioRunTimings timings;
+};
+
+/// Progress of a run: stage ("render", "submaps", "candidates"), done, total (0 = unknown).
+using RunProgress = std::function<void(const std::string& stage, int done, int total)>;
+
+/// The SLAM settings a scenario runs with: defaults, the scenario seed for the simulated
+/// odometry, its `slam:` block. Throws ScenarioError naming the file for bad values.
+SlamSettings ScenarioSlamSettings(const Scenario& scenario, const std::string& odometry);
+
+/// Simulates `scenario` in memory and runs every strategy's back end on one front end.
+/// Strategies whose matcher is not implemented are returned with `unavailable` set.
+ScenarioRunResult RunScenario(const Scenario& scenario, const SlamSettings& settings,
+                              const std::vector<slam::MatchingStrategy>& strategies, const RunProgress& progress = {});
+
+}  // namespace regolith::scenarios

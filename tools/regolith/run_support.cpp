@@ -1,0 +1,78 @@
+#include "tools/regolith/run_support.h"
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace regolith::tools {
+namespace {
+
+// stdout of a shell command and its exit status.
+std::string Capture(const std::string& command, int* status) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) {
+    *status = -1;
+    return out;
+  }
+  std::array<char, 256> buf{};
+  while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+  *status = pclose(pipe);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+std::string Quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+}  // namespace
+
+std::vector<slam::MatchingStrategy> ParseStrategies(const std::string& list) {
+  std::vector<slam::MatchingStrategy> out;
+  std::set<std::string> seen;
+  std::stringstream ss(list);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    if (!seen.insert(item).second) throw std::invalid_argument("--strategies: '" + item + "' given twice");
+    try {
+      out.push_back(slam::ParseMatchingStrategy(item));
+    } catch (const std::invalid_argument&) {
+      throw std::invalid_argument("--strategies: '" + item + "' is not one of none, 3d, kf, both");
+    }
+  }
+  if (out.empty()) throw std::invalid_argument("--strategies: empty list");
+  return out;
+}
+
+std::string SoftwareVersion() {
+  int status = 0;
+  const std::string v =
+      Capture("git -C " + Quoted(REGOLITH_SOURCE_DIR) + " describe --always --dirty --tags 2>/dev/null", &status);
+  return status == 0 && !v.empty() ? v : "unknown (no git checkout at " REGOLITH_SOURCE_DIR ")";
+}
+
+bool RunPlotScript(const std::string& out_dir) {
+  const std::string script = std::string(REGOLITH_SOURCE_DIR) + "/tools/plot_report.py";
+  if (!std::filesystem::exists(script)) {
+    std::fprintf(stderr, "regolith: no figures: %s not found\n", script.c_str());
+    return false;
+  }
+  int status = 0;
+  // Debian's interpreter first: python3-matplotlib belongs to it, not to a user's pyenv/venv.
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string log = Capture(python + " " + Quoted(script) + " " + Quoted(out_dir + "/report.json") + " 2>&1", &status);
+  if (status != 0) {
+    std::fprintf(stderr, "regolith: no figures: %s failed: %s\n", script.c_str(), log.c_str());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace regolith::tools

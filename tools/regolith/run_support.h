@@ -1,0 +1,19 @@
+#pragma once
+// Helpers of `regolith run` and `regolith evaluate`: strategy lists, the software version and
+// the plotting script (tools/plot_report.py, python3-matplotlib).
+#include <string>
+#include <vector>
+
+#include "slam/loop/loop_matcher.h"
+
+namespace regolith::tools {
+
+/// "none,3d,kf,both" -> strategies in that order; throws naming a bad or repeated entry.
+std::vector<slam::MatchingStrategy> ParseStrategies(const std::string& list);
+/// `git describe --always --dirty` of the source tree, or the version configured at build time.
+std::string SoftwareVersion();
+/// Runs tools/plot_report.py on out_dir/report.json; prints why when it cannot (no python3 or
+/// matplotlib) and returns false — the report is still complete without the figures.
+bool RunPlotScript(const std::string& out_dir);
+
+}  // namespace regolith::tools
