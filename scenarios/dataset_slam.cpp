@@ -8,6 +8,7 @@
 #include "scenarios/yaml_reader.h"
 #include "slam/backend/g2o_export.h"
 #include "slam/frontend/simulated_odometry.h"
+#include "slam/loop/matchkf/keyframe_bow_cache.h"
 
 namespace regolith::scenarios {
 namespace {
@@ -32,7 +33,7 @@ void WritePoseColumns(std::ostream& os, const Eigen::Isometry3d& T) {
   os << t.x() << ',' << t.y() << ',' << t.z() << ',' << q.x() << ',' << q.y() << ',' << q.z() << ',' << q.w();
 }
 
-void WriteSubmapsCsv(const slam::Pipeline& pipeline, const std::string& path) {
+void WriteSubmapsCsv(const slam::BackEnd& pipeline, const std::string& path) {
   std::ofstream os = OpenOut(path);
   os << "id,first_t_ns,last_t_ns,x,y,z,qx,qy,qz,qw,path_length_m,keyframes,points,close_reason\n";
   for (const auto& s : pipeline.submaps()) {
@@ -45,7 +46,7 @@ void WriteSubmapsCsv(const slam::Pipeline& pipeline, const std::string& path) {
 }
 
 // Covariance as its 21 upper-triangular entries, row-major, tangent [rotation, translation].
-void WriteConstraintsCsv(const slam::Pipeline& pipeline, const std::string& path) {
+void WriteConstraintsCsv(const slam::BackEnd& pipeline, const std::string& path) {
   std::ofstream os = OpenOut(path);
   os << "query_submap,match_submap,modality,overlap_score,accepted,reason,x,y,z,qx,qy,qz,qw";
   for (int i = 0; i < 6; ++i)
@@ -64,7 +65,7 @@ void WriteConstraintsCsv(const slam::Pipeline& pipeline, const std::string& path
   if (!os) throw std::runtime_error(path + ": write failed");
 }
 
-void WriteMap(const slam::Pipeline& pipeline, const std::string& path) {
+void WriteMap(const slam::BackEnd& pipeline, const std::string& path) {
   std::vector<slam::io::ColoredPoint> points;
   for (const auto& s : pipeline.submaps()) {
     if (!s->cloud) continue;
@@ -108,14 +109,6 @@ std::unique_ptr<slam::Odometry> MakeOdometry(const SlamSettings& settings, const
   return odometry;
 }
 
-std::vector<std::unique_ptr<slam::LoopMatcher>> MakeMatchers(slam::MatchingStrategy strategy) {
-  if (strategy != slam::MatchingStrategy::kNone) {
-    throw std::invalid_argument("matching '" + slam::ToString(strategy) +
-                                "' is not implemented yet (Match3D and MatchKF are separate issues); use --matching none");
-  }
-  return {};
-}
-
 SlamRunResult RunSlamOnDataset(const slam::io::EurocDataset& dataset, const SlamSettings& settings, int max_frames,
                                const std::function<void(int, int)>& progress) {
   const auto start = std::chrono::steady_clock::now();
@@ -125,8 +118,7 @@ SlamRunResult RunSlamOnDataset(const slam::io::EurocDataset& dataset, const Slam
     run.warnings.push_back(dataset.imu_coverage_issue() + " (ignored: simulated odometry does not use the IMU)");
   }
   run.pipeline = std::make_unique<slam::Pipeline>(settings.pipeline, dataset.calibration(),
-                                                  MakeOdometry(settings, dataset),
-                                                  MakeMatchers(settings.pipeline.matching));
+                                                  MakeOdometry(settings, dataset));
   const int total = max_frames > 0 ? std::min<int>(max_frames, dataset.size()) : static_cast<int>(dataset.size());
   const auto& imu = dataset.imu();
   size_t next_imu = 0;
@@ -144,24 +136,37 @@ SlamRunResult RunSlamOnDataset(const slam::io::EurocDataset& dataset, const Slam
   return run;
 }
 
-void WriteSlamOutputs(const SlamRunResult& run, const SlamSettings& settings, const std::string& dataset_dir,
-                      const std::string& out_dir) {
+void WriteBackEndOutputs(const slam::BackEnd& back_end, const std::vector<slam::TimedPose>& trajectory,
+                         const std::vector<slam::io::StampedPose>& odometry, const YAML::Node& config,
+                         const std::string& out_dir) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw std::runtime_error(out_dir + ": cannot create output folder: " + ec.message());
-  const slam::Pipeline& pipeline = *run.pipeline;
-  slam::io::WriteTum(out_dir + "/trajectory.tum", ToStamped(pipeline.Trajectory()));
-  slam::io::WriteTum(out_dir + "/odometry.tum", run.odometry);
-  WriteSubmapsCsv(pipeline, out_dir + "/submaps.csv");
-  WriteConstraintsCsv(pipeline, out_dir + "/constraints.csv");
-  WriteMap(pipeline, out_dir + "/map.ply");
-  slam::WriteG2oFile(pipeline.graph(), out_dir + "/graph.g2o");
-  YAML::Node config;
-  config["dataset"] = dataset_dir;
-  config["odometry_name"] = pipeline.odometry().Name();
-  config["slam"] = SlamSettingsToYaml(settings);
+  slam::io::WriteTum(out_dir + "/trajectory.tum", ToStamped(trajectory));
+  slam::io::WriteTum(out_dir + "/odometry.tum", odometry);
+  WriteSubmapsCsv(back_end, out_dir + "/submaps.csv");
+  WriteConstraintsCsv(back_end, out_dir + "/constraints.csv");
+  WriteMap(back_end, out_dir + "/map.ply");
+  slam::WriteG2oFile(back_end.graph(), out_dir + "/graph.g2o");
   std::ofstream os = OpenOut(out_dir + "/config.yaml");
   os << "# values in effect for this run\n" << config << '\n';
+}
+
+YAML::Node EffectiveConfigYaml(const SlamSettings& settings, const std::string& source, const std::string& odometry_name) {
+  YAML::Node config;
+  config["dataset"] = source;
+  config["odometry_name"] = odometry_name;
+  config["vocabulary"] = settings.pipeline.matchkf.vocabulary_file.empty() ? slam::DefaultVocabularyPath()
+                                                                          : settings.pipeline.matchkf.vocabulary_file;
+  config["slam"] = SlamSettingsToYaml(settings);
+  return config;
+}
+
+void WriteSlamOutputs(const SlamRunResult& run, const SlamSettings& settings, const std::string& dataset_dir,
+                      const std::string& out_dir) {
+  const slam::Pipeline& pipeline = *run.pipeline;
+  WriteBackEndOutputs(pipeline.back_end(), pipeline.Trajectory(), run.odometry,
+                      EffectiveConfigYaml(settings, dataset_dir, pipeline.odometry().Name()), out_dir);
 }
 
 }  // namespace regolith::scenarios

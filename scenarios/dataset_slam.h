@@ -31,14 +31,20 @@ void ApplyDatasetScenario(const std::string& dataset_dir, SlamSettings* settings
 /// The odometry named in the settings; throws for one that is not available. `dataset`
 /// provides the ground truth SimulatedOdometry needs.
 std::unique_ptr<slam::Odometry> MakeOdometry(const SlamSettings& settings, const slam::io::EurocDataset& dataset);
-/// The matchers of the strategy; throws for strategies whose matcher is not implemented yet.
-std::vector<std::unique_ptr<slam::LoopMatcher>> MakeMatchers(slam::MatchingStrategy strategy);
 
 /// Runs the pipeline over the first `max_frames` frames (0 = all), IMU interleaved by time.
 /// `progress(done, total)` after every frame.
 SlamRunResult RunSlamOnDataset(const slam::io::EurocDataset& dataset, const SlamSettings& settings,
                                int max_frames = 0, const std::function<void(int, int)>& progress = {});
 
+/// Writes one back end's trajectory.tum, odometry.tum, submaps.csv, constraints.csv, map.ply,
+/// graph.g2o and `config` as config.yaml into out_dir (created).
+void WriteBackEndOutputs(const slam::BackEnd& back_end, const std::vector<slam::TimedPose>& trajectory,
+                         const std::vector<slam::io::StampedPose>& odometry, const YAML::Node& config,
+                         const std::string& out_dir);
+/// The config.yaml of a run: its source (dataset folder or scenario), odometry, vocabulary and
+/// every SLAM setting in effect.
+YAML::Node EffectiveConfigYaml(const SlamSettings& settings, const std::string& source, const std::string& odometry_name);
 /// Writes trajectory.tum, submaps.csv, constraints.csv, map.ply, graph.g2o and config.yaml.
 void WriteSlamOutputs(const SlamRunResult& run, const SlamSettings& settings, const std::string& dataset_dir,
                       const std::string& out_dir);
