@@ -99,4 +99,38 @@ TEST(CliErrors, UnknownMatchingStrategy) {
   ExpectOneLineError("slam /tmp --matching magic --out " + TmpOut("slam"), "magic");
 }
 
+// Issue 12 "CLI": integer options bounded as integers, seeds never wrap, a misspelt subcommand
+// gets a suggestion, and an IMU slower than the camera is refused with the reason.
+TEST(CliErrors, NegativeMaxFramesIsBoundedAsAnInteger) {
+  const CliResult r = RunCli("simulate scenarios/demo_drive.yaml --max-frames -1 --out " + TmpOut("mf"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_EQ(CountLines(r.stderr_text), 1) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("-1 is outside [0, 2147483647]"), std::string::npos) << r.stderr_text;
+  EXPECT_EQ(r.stderr_text.find("179769"), std::string::npos) << "no DBL_MAX in the message: " << r.stderr_text;
+  ExpectOneLineError("slam /tmp --max-frames 2.5 --out " + TmpOut("slam"), "'2.5' is not an integer");
+}
+
+TEST(CliErrors, NegativeSeedIsRejectedNotWrapped) {
+  ExpectOneLineError("terrain --seed -1 --out " + TmpOut("seed"), "'-1' is not a seed");
+  ExpectOneLineError("render --seed -7 --out " + TmpOut("seed_r"), "'-7' is not a seed");
+  ExpectOneLineError("slam /tmp --seed -1 --out " + TmpOut("seed_s"), "-1 is outside");
+}
+
+TEST(CliErrors, MisspeltSubcommandGetsASuggestion) {
+  const CliResult r = RunCli("simualte scenarios/demo_drive.yaml --out " + TmpOut("typo"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.stderr_text, "regolith: error: unknown subcommand 'simualte'; did you mean 'simulate'?\n");
+  ExpectOneLineError("frobnicate", "the subcommands are");
+}
+
+TEST(CliErrors, ImuSlowerThanTheCameraIsRejected) {
+  const std::string file = TmpOut("slow_imu") + ".yaml";
+  FILE* f = std::fopen(file.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("name: slow_imu\nrig: {rate_hz: 10}\nimu: {rate_hz: 7}\npath: {segments: [{line: {to: [1, 0]}}]}\n", f);
+  std::fclose(f);
+  ExpectOneLineError("simulate " + file + " --out " + TmpOut("slow_imu_out"), "imu.rate_hz: 7 Hz is slower than the camera");
+  std::remove(file.c_str());
+}
+
 }  // namespace

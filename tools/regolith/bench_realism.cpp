@@ -118,7 +118,7 @@ const regolith::tools::BenchRegistrar kRealism{
       auto a = std::make_shared<RealismArgs>();
       sub.add_option("--presets", a->presets, "presets to measure")->capture_default_str();
       sub.add_option("--elevations", a->elevations_deg, "sun elevations [deg]")->capture_default_str();
-      sub.add_option("--seed", a->seed, "terrain seed")->capture_default_str();
+      sub.add_option("--seed", a->seed, "terrain seed")->capture_default_str()->check(regolith::tools::SeedValue());
       sub.add_option("--size", a->size_m, "terrain side [m]")->capture_default_str();
       sub.add_option("--brdf", a->brdf, "lambert | oren_nayar | lommel_seeliger | hapke")->capture_default_str();
       sub.add_flag("--flat-shading", a->flat_shading, "facet normals, no micro-relief, full albedo detail (the look before issue 12)");

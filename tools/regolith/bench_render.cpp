@@ -145,7 +145,7 @@ const regolith::tools::BenchRegistrar kRenderBench{
     [](CLI::App& sub) {
       auto a = std::make_shared<BenchArgs>();
       sub.add_option("--preset", a->preset, "lab | etna | lunar | mars")->capture_default_str();
-      sub.add_option("--seed", a->seed, "terrain seed")->capture_default_str();
+      sub.add_option("--seed", a->seed, "terrain seed")->capture_default_str()->check(regolith::tools::SeedValue());
       sub.add_option("--frames", a->frames, "stereo pairs per timed run")->capture_default_str();
       sub.add_option("--size", a->size_m, "terrain side [m]")->capture_default_str();
       sub.add_option("--spp", a->spp, "samples per pixel")->capture_default_str();

@@ -74,7 +74,7 @@ const regolith::tools::CommandRegistrar kRender{
     "render", "Render one stereo pair (+ depth, semantic, camera.yaml) of a preset terrain", [](CLI::App& sub) {
       auto a = std::make_shared<RenderArgs>();
       sub.add_option("--preset", a->preset, "lab | etna | lunar | mars")->capture_default_str();
-      sub.add_option("--seed", a->seed, "terrain and sensor-noise seed")->capture_default_str();
+      sub.add_option("--seed", a->seed, "terrain and sensor-noise seed")->capture_default_str()->check(regolith::tools::SeedValue());
       sub.add_option("--size", a->size_m, "terrain side [m]")->capture_default_str();
       sub.add_option("--x", a->x, "body position east [m]")->capture_default_str();
       sub.add_option("--y", a->y, "body position north [m]")->capture_default_str();
@@ -84,7 +84,7 @@ const regolith::tools::CommandRegistrar kRender{
       sub.add_option("--sun-radius", a->sun_radius_deg, "angular radius for soft shadows, 0 = hard [deg]")
           ->capture_default_str();
       sub.add_option("--brdf", a->brdf, "lambert | oren_nayar | lommel_seeliger | hapke")->capture_default_str();
-      sub.add_option("--spp", a->spp, "samples per pixel (1, 4, 9, ...)")->capture_default_str();
+      sub.add_option("--spp", a->spp, "samples per pixel (1, 4, 9, ...)")->capture_default_str()->check(regolith::tools::IntegerIn(1, 4096));
       sub.add_option("--shadows", a->shadows, "map (sun-visibility map) | rays (a shadow ray per sample)")
           ->capture_default_str();
       sub.add_flag("--flat-shading", a->flat_shading, "facet normals, no micro-relief, full albedo detail (the look before issue 12)");

@@ -1,6 +1,7 @@
 // `regolith simulate SCENARIO.yaml --out DIR [--max-frames N] [--quick] [--sweep-index I]`:
 // a scenario file -> a synthetic stereo-inertial dataset (EuRoC/ASL, KITTI, TUM, depth, overlap).
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -50,11 +51,11 @@ const CommandRegistrar kSimulate{
           ->required();
       sub.add_option("--out", args->out, "Output dataset folder")->required();
       sub.add_option("--max-frames", args->max_frames, "Stop after N stereo frames (0 = all)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(IntegerIn(0, std::numeric_limits<int>::max()));
       sub.add_flag("--quick", args->quick, "Use the file's short quick: form (CI)");
       sub.add_option("--sweep-index", args->sweep_index,
                      "Which value of the file's sweep to simulate (default: the first)")
-          ->check(CLI::NonNegativeNumber);
+          ->check(IntegerIn(0, std::numeric_limits<int>::max()));
       sub.add_flag("--no-kitti", args->no_kitti, "Skip the KITTI layout");
       sub.add_flag("--no-depth", args->no_depth, "Skip the depth EXR files");
       sub.add_flag("--no-overlap", args->no_overlap, "Skip frame_overlap.csv");

@@ -3,6 +3,7 @@
 // constraints, corrected map, pose graph and the config in effect.
 
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -46,6 +47,7 @@ void PrintSummary(const scenarios::SlamRunResult& run, const std::string& out) {
               p.submaps().size(), p.constraints().size(), accepted, out.c_str());
   std::printf("  %.1f ms per frame (%.2f s total)\n", run.frames > 0 ? 1000.0 * run.wall_s / run.frames : 0.0,
               run.wall_s);
+  for (const auto& w : run.warnings) std::fprintf(stderr, "regolith slam: warning: %s\n", w.c_str());
   for (const auto& w : p.warnings()) std::fprintf(stderr, "regolith slam: warning: %s\n", w.c_str());
 }
 
@@ -61,8 +63,8 @@ const CommandRegistrar kSlam{
           ->check(CLI::IsMember({"none", "3d", "kf", "both"}));
       sub.add_option("--config", args->config, "YAML file with SLAM settings (the `slam:` keys)");
       sub.add_option("--max-frames", args->max_frames, "Process only the first N frames (0 = all)")
-          ->check(CLI::NonNegativeNumber);
-      sub.add_option("--seed", args->seed, "Seed of the simulated odometry drift")->check(CLI::NonNegativeNumber);
+          ->check(IntegerIn(0, std::numeric_limits<int>::max()));
+      sub.add_option("--seed", args->seed, "Seed of the simulated odometry drift")->check(IntegerIn(0, std::numeric_limits<int64_t>::max()));
       return [args] {
         const scenarios::SlamSettings settings = ResolveSettings(*args);
         const slam::io::EurocDataset dataset = slam::io::EurocDataset::Open(args->dataset);

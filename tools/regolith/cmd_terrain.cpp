@@ -60,7 +60,7 @@ const regolith::tools::CommandRegistrar kTerrain{
     [](CLI::App& sub) {
       auto args = std::make_shared<TerrainArgs>();
       sub.add_option("--preset", args->preset, "lab | etna | lunar | mars")->capture_default_str();
-      sub.add_option("--seed", args->seed, "random seed")->capture_default_str();
+      sub.add_option("--seed", args->seed, "random seed")->capture_default_str()->check(regolith::tools::SeedValue());
       sub.add_option("--size", args->size_m, "side of the square terrain [m]")->capture_default_str();
       CLI::Option* resolution =
           sub.add_option("--resolution", args->resolution_m, "heightfield spacing [m] (default: the preset's)");

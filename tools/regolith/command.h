@@ -6,6 +6,7 @@
 //
 // Errors: throw std::exception; main prints "regolith <cmd>: error: <what>" and exits 1.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -28,6 +29,15 @@ struct CommandRegistrar {
     Commands().push_back({std::move(name), std::move(description), std::move(setup)});
   }
 };
+
+/// Integer option bounds checked on the text as integers: CLI::NonNegativeNumber is a double
+/// range (its message prints DBL_MAX in full) and lets an unsigned option wrap "-1" to 2^64 − 1.
+CLI::Validator IntegerIn(int64_t lo, int64_t hi);
+/// A seed: a non-negative integer up to 2^64 − 1; "-1" is refused, not wrapped.
+CLI::Validator SeedValue();
+/// For a first argument that is no subcommand: "unknown subcommand 'x'; did you mean 'y'?"
+/// (the closest name by edit distance), or the list of subcommands when none is close.
+std::string UnknownSubcommandMessage(const std::string& name, const std::vector<std::string>& known);
 
 /// A one-line progress bar on stderr ("label [#####.....] 42/100"), silent when not a TTY
 /// except for the final line.

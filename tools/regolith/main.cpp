@@ -6,6 +6,8 @@
 #include <exception>
 #include <iostream>
 #include <map>
+#include <string>
+#include <vector>
 
 #include "tools/regolith/command.h"
 
@@ -53,6 +55,14 @@ int main(int argc, char** argv) {
   if (argc == 1) {
     std::cout << app.help();
     return 2;
+  }
+  if (argv[1][0] != '-') {  // CLI11 would only say "A subcommand is required"
+    std::vector<std::string> names;
+    for (const auto& command : commands) names.push_back(command.name);
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::cerr << "regolith: error: " << UnknownSubcommandMessage(argv[1], names) << "\n";
+      return 2;
+    }
   }
   try {
     app.parse(argc, argv);
