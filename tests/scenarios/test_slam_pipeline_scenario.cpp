@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <set>
 
 #include "sim/export/depth_exr.h"
 #include "slam/frontend/stereo_depth.h"
 #include "tests/scenarios/scenario_fixture.h"
+#include "tests/slam/frontend/depth_error_stats.h"
 
 namespace regolith::scenarios::testing {
 namespace {
@@ -57,8 +59,9 @@ TEST(ScenarioSlamNone, OdometryDriftsFromGroundTruthButStaysWithinItsModel) {
   EXPECT_LT(error_m, 1.0) << "a ~3 m drive with ~1 cm/√m drift cannot be a metre off";
 }
 
-// Issue 4: SGM depth on a rendered pair: median depth error below 2 % within 4 m.
-TEST(ScenarioSgmDepth, MedianErrorOnRenderedPairsBelowTwoPercentWithinFourMetres) {
+// Issue 4: SGM depth on a rendered pair: median depth error below 2 % within 4 m; issue 13: and
+// no scale bias (signed mean) and a bounded 90th percentile, which a 1.5 % scale error fails.
+TEST(ScenarioSgmDepth, ErrorOnRenderedPairsIsSmallAndUnbiasedWithinFourMetres) {
   const SimulatedRun& run = DemoDriveRun();
   const slam::StereoDepthConfig config;
   for (size_t i : {run.dataset->size() / 3, 2 * run.dataset->size() / 3}) {
@@ -73,13 +76,18 @@ TEST(ScenarioSgmDepth, MedianErrorOnRenderedPairsBelowTwoPercentWithinFourMetres
         const float z_gt = gt.at<float>(v, u), z = depth.at<float>(v, u);
         if (z_gt <= 0.f || z_gt > 4.f) continue;
         ++considered;
-        if (z > 0.f) rel.push_back(std::abs(z - z_gt) / z_gt);
+        if (z > 0.f) rel.push_back((z - z_gt) / z_gt);
       }
     }
     ASSERT_GT(considered, 1000) << "frame " << i << " sees ground within 4 m";
-    std::nth_element(rel.begin(), rel.begin() + rel.size() / 2, rel.end());
-    EXPECT_LT(rel[rel.size() / 2], 0.02) << "frame " << i;
     EXPECT_GT(double(rel.size()) / considered, 0.5) << "frame " << i << ": SGM must cover most near ground";
+    const slam::testing::ErrorStats stats = slam::testing::Stats(rel);
+    std::printf("frame %zu: median |e| %.4f, mean e %+.4f, p90 |e| %.4f over %zu px\n", i, stats.median_abs,
+                stats.mean_signed, stats.p90_abs, rel.size());
+    EXPECT_LT(stats.median_abs, 0.02) << "frame " << i << ": median relative depth error";
+    // Measured +0.47 % and +0.58 % (p90 3.2–3.6 %); a 1.5 % scale error of either sign passes 0.9 %.
+    EXPECT_LT(std::abs(stats.mean_signed), 0.009) << "frame " << i << ": mean signed relative depth error (scale bias)";
+    EXPECT_LT(stats.p90_abs, 0.05) << "frame " << i << ": 90th percentile of the relative depth error";
   }
 }
 
