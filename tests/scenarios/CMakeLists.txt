@@ -1,1 +1,10 @@
 regolith_test(test_scenarios WHOLE LABEL scenario DEPS regolith_scenarios)
+
+# The 3D matcher on real submaps of a simulated revisit (not a test; run by hand or `regolith bench`).
+if(REGOLITH_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_match3d bench/bench_match3d.cpp)
+  target_link_libraries(bench_match3d PRIVATE regolith_scenarios benchmark::benchmark)
+  regolith_target_defaults(bench_match3d)
+  target_compile_definitions(bench_match3d PRIVATE REGOLITH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

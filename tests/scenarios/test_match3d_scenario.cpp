@@ -1,0 +1,94 @@
+// Issue 7 end to end: `--matching 3d` on the quick lab_long dataset (a revisit of the outer
+// loop with a lateral offset) against the exact ground truth of the submap origins.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <map>
+
+#include "slam/loop/match3d/match3d_matcher.h"
+#include "tests/scenarios/scenario_fixture.h"
+
+namespace regolith::scenarios::testing {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+const SimulatedRun& LabLong3dRun() {
+  SlamSettings settings;
+  settings.pipeline.matching = slam::MatchingStrategy::k3d;
+  return GetRun("scenarios/lab_long.yaml", /*quick=*/true, "lab_long_quick_3d", settings);
+}
+
+// The submap frame of the ground truth: the body pose at the submap's first frame, gravity
+// aligned (z up, x = body x made horizontal), as SubmapBuilder defines it.
+Eigen::Isometry3d TrueSubmapPose(const SimulatedRun& run, const slam::Submap& submap) {
+  const Eigen::Isometry3d T_world_body = GroundTruthAt(*run.dataset, submap.first_t_ns);
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d x = (T_world_body.linear().col(0) - z * z.dot(T_world_body.linear().col(0))).normalized();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << x, z.cross(x), z;
+  T.translation() = T_world_body.translation();
+  return T;
+}
+
+struct PoseError {
+  double trans_m, rot_rad;
+};
+
+PoseError ErrorAgainstTruth(const SimulatedRun& run, int64_t query_id, int64_t match_id,
+                            const Eigen::Isometry3d& T_query_match) {
+  const auto& submaps = run.slam.pipeline->submaps();
+  const Eigen::Isometry3d T_true = TrueSubmapPose(run, *submaps.at(query_id)).inverse() *
+                                   TrueSubmapPose(run, *submaps.at(match_id));
+  const Eigen::Isometry3d d = T_true.inverse() * T_query_match;
+  return {d.translation().norm(), Eigen::AngleAxisd(d.rotation()).angle()};
+}
+
+TEST(ScenarioMatch3d, QuickLabLongAcceptsLoopsAndNoneIsWrong) {
+  const SimulatedRun& run = LabLong3dRun();
+  int accepted = 0;
+  std::map<std::string, int> reasons;
+  for (const auto& c : run.slam.pipeline->constraints()) {
+    ASSERT_EQ(c.modality, "3d");
+    if (!c.accepted) {
+      ++reasons[c.reason];
+      EXPECT_TRUE(c.cov.allFinite()) << "rejected " << c.query_id << "-" << c.match_id << " carries NaN";
+      continue;
+    }
+    ++accepted;
+    const PoseError e = ErrorAgainstTruth(run, c.query_id, c.match_id, c.T_query_match);
+    std::printf("accepted %ld-%ld: error %.3f m, %.2f deg\n", static_cast<long>(c.query_id),
+                static_cast<long>(c.match_id), e.trans_m, e.rot_rad / kDeg);
+    EXPECT_LT(e.trans_m, 0.3) << "loop " << c.query_id << "-" << c.match_id;
+    EXPECT_LT(e.rot_rad, 3.0 * kDeg) << "loop " << c.query_id << "-" << c.match_id;
+  }
+  for (const auto& [reason, n] : reasons) std::printf("rejected %s: %d\n", reason.c_str(), n);
+  EXPECT_GE(accepted, 1) << "the revisit of the outer loop closes at least one loop by 3D structure";
+}
+
+// The candidate pair with the highest overlap score, matched on its own with a prior from the
+// odometry: accepted, within 10 cm and 2° of the ground-truth relative pose.
+TEST(ScenarioMatch3d, BestOverlappingRevisitPairIsAcceptedAndAccurate) {
+  const SimulatedRun& run = LabLong3dRun();
+  const slam::ConstraintRecord* best = nullptr;
+  for (const auto& c : run.slam.pipeline->constraints()) {
+    if (!best || c.overlap_score > best->overlap_score) best = &c;
+  }
+  ASSERT_NE(best, nullptr) << "the quick lab_long drive revisits its outer loop";
+  const auto& submaps = run.slam.pipeline->submaps();
+  const slam::Submap& query = *submaps.at(best->query_id);
+  const slam::Submap& match = *submaps.at(best->match_id);
+  // The odometry-only prior with a generous covariance (the run's prior may already be corrected).
+  slam::UncertainPose prior{query.T_world_submap.inverse() * match.T_world_submap, slam::Matrix6d::Identity() * 0.01};
+  prior.cov.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * 0.25;
+  slam::Match3dMatcher matcher(slam::Match3dConfig{});
+  const slam::MatchResult r = matcher.Match(query, match, prior);
+  ASSERT_TRUE(r.accepted) << "pair " << best->query_id << "-" << best->match_id << ": " << r.reason;
+  const PoseError e = ErrorAgainstTruth(run, best->query_id, best->match_id, r.T_query_match);
+  EXPECT_LT(e.trans_m, 0.10) << "pair " << best->query_id << "-" << best->match_id;
+  EXPECT_LT(e.rot_rad, 2.0 * kDeg) << "pair " << best->query_id << "-" << best->match_id;
+  EXPECT_EQ(r.cov.llt().info(), Eigen::Success);
+}
+
+}  // namespace
+}  // namespace regolith::scenarios::testing

@@ -1,0 +1,1 @@
+regolith_test(test_slam_match3d LABEL unit DEPS regolith_slam_match3d regolith_slam_pipeline)

@@ -1,0 +1,190 @@
+// Issue 7: the 3D-structure loop matcher on synthetic submaps with a known relative pose.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "slam/loop/match3d/correspondences.h"
+#include "slam/loop/match3d/hypotheses.h"
+#include "slam/loop/match3d/match3d_matcher.h"
+#include "tests/slam/loop/match3d/synthetic_submap.h"
+
+namespace regolith::slam {
+namespace {
+
+using testing::FlatScene;
+using testing::MovedNoisy;
+using testing::RockyScene;
+
+constexpr double kDeg = M_PI / 180.0;
+
+Eigen::Isometry3d Pose(double x, double y, double z, double yaw_rad, double roll_rad = 0.0) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(yaw_rad, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(roll_rad, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  T.translation() = Eigen::Vector3d(x, y, z);
+  return T;
+}
+
+UncertainPose Prior(const Eigen::Isometry3d& T, double sigma_rad, double sigma_m) {
+  UncertainPose p{T, Matrix6d::Zero()};
+  p.cov.diagonal() << sigma_rad * sigma_rad, sigma_rad * sigma_rad, sigma_rad * sigma_rad, sigma_m * sigma_m,
+      sigma_m * sigma_m, sigma_m * sigma_m;
+  return p;
+}
+
+void ExpectPoseNear(const Eigen::Isometry3d& expected, const Eigen::Isometry3d& actual, double rot_tol_rad,
+                    double trans_tol_m, const std::string& what) {
+  const Eigen::Isometry3d d = expected.inverse() * actual;
+  EXPECT_LT(d.translation().norm(), trans_tol_m) << what << ": translation error";
+  EXPECT_LT(Eigen::AngleAxisd(d.rotation()).angle(), rot_tol_rad) << what << ": rotation error";
+}
+
+// The match submap sees the query's scene from T_query_match⁻¹, with stereo-like noise.
+struct Pair {
+  SubmapFeaturesPtr query, match;
+  Eigen::Isometry3d T_query_match;
+};
+
+Pair MovedPair(const Match3dConfig& config, double noise_k = 0.002) {
+  const Cloud::Ptr scene = RockyScene(3);
+  const Eigen::Isometry3d T_query_match = Pose(0.25, -0.15, 0.05, 5.0 * kDeg, 1.0 * kDeg);  // 30 cm, 5°
+  const Cloud::Ptr moved = MovedNoisy(*scene, T_query_match.inverse(), noise_k, 11);
+  return {ComputeSubmapFeatures(0, *MovedNoisy(*scene, Eigen::Isometry3d::Identity(), noise_k, 12), config),
+          ComputeSubmapFeatures(1, *moved, config), T_query_match};
+}
+
+TEST(Match3d, RecoversAKnownTransformOfANoisyCopy) {
+  const Match3dConfig config;
+  const Pair pair = MovedPair(config);
+  ASSERT_GT(pair.query->size(), 20u) << "a rocky scene has curvature keypoints";
+  const Match3dMatcher matcher(config);
+  const Match3dResult r = matcher.MatchFeatures(*pair.query, *pair.match, Prior(Eigen::Isometry3d::Identity(), 0.2, 1.0));
+  ASSERT_TRUE(r.result.accepted) << r.result.reason << " (correspondences " << r.correspondences << ", hypotheses "
+                                 << r.hypotheses << ", fitness " << r.icp.fitness_m << ", overlap " << r.icp.overlap << ")";
+  ExpectPoseNear(pair.T_query_match, r.result.T_query_match, 1.0 * kDeg, 0.05, "30 cm / 5° copy");
+  EXPECT_TRUE(r.result.cov.allFinite());
+  EXPECT_EQ(r.result.cov.llt().info(), Eigen::Success) << "covariance must be positive definite:\n" << r.result.cov;
+  EXPECT_EQ(r.result.modality, "3d");
+}
+
+TEST(Match3d, PerfectFitCovarianceIsAtLeastTheFloor) {
+  Match3dConfig config;
+  const Cloud::Ptr scene = RockyScene(5);
+  const SubmapFeaturesPtr a = ComputeSubmapFeatures(0, *scene, config);
+  const IcpResult icp = RefineIcp(*a, *a, Eigen::Isometry3d::Identity(), config);
+  ASSERT_TRUE(icp.converged);
+  EXPECT_LT(icp.fitness_m, 1e-4) << "a cloud against itself fits exactly";
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_GE(icp.cov(i, i), config.cov_floor_rad * config.cov_floor_rad) << "rotation diagonal " << i;
+    EXPECT_GE(icp.cov(i + 3, i + 3), config.cov_floor_m * config.cov_floor_m) << "translation diagonal " << i;
+  }
+  EXPECT_EQ(icp.cov.llt().info(), Eigen::Success);
+}
+
+TEST(Match3d, NoisierFitHasLargerCovariance) {
+  Match3dConfig config;
+  config.cov_floor_rad = 1e-6, config.cov_floor_m = 1e-6;  // see the Hessian term alone
+  const Cloud::Ptr scene = RockyScene(5);
+  const SubmapFeaturesPtr a = ComputeSubmapFeatures(0, *scene, config);
+  const SubmapFeaturesPtr b = ComputeSubmapFeatures(1, *MovedNoisy(*scene, Eigen::Isometry3d::Identity(), 0.004, 1), config);
+  const IcpResult exact = RefineIcp(*a, *a, Eigen::Isometry3d::Identity(), config);
+  const IcpResult noisy = RefineIcp(*a, *b, Eigen::Isometry3d::Identity(), config);
+  ASSERT_TRUE(exact.converged && noisy.converged);
+  EXPECT_GT(noisy.cov.trace(), 10.0 * exact.cov.trace()) << "σ² of the residuals scales the Hessian inverse";
+}
+
+TEST(Match3d, WrongPriorIsPriorInconsistent) {
+  const Match3dConfig config;
+  const Pair pair = MovedPair(config);
+  const Match3dMatcher matcher(config);
+  const Eigen::Isometry3d off = pair.T_query_match * Pose(1.0, 0.0, 0.0, 0.0);  // 1 m off
+  const Match3dResult r = matcher.MatchFeatures(*pair.query, *pair.match, Prior(off, 0.01, 0.02));
+  EXPECT_FALSE(r.result.accepted);
+  EXPECT_EQ(r.result.reason, "prior_inconsistent") << "hypotheses " << r.hypotheses;
+  EXPECT_GT(r.hypotheses, 0) << "the true hypothesis is found, only the gate rejects it";
+  EXPECT_TRUE(r.result.cov.allFinite() && r.result.T_query_match.matrix().allFinite());
+}
+
+TEST(Match3d, NoOverlapIsRejectedWithAReason) {
+  const Match3dConfig config;
+  const SubmapFeaturesPtr a = ComputeSubmapFeatures(0, *RockyScene(21), config);
+  const SubmapFeaturesPtr b = ComputeSubmapFeatures(1, *RockyScene(22), config);
+  const Match3dMatcher matcher(config);
+  const Match3dResult r = matcher.MatchFeatures(*a, *b, Prior(Eigen::Isometry3d::Identity(), 0.2, 1.0));
+  EXPECT_FALSE(r.result.accepted) << "two different rock fields (fitness " << r.icp.fitness_m << ", overlap "
+                                  << r.icp.overlap << ", votes " << r.votes << ")";
+  const std::set<std::string> reasons{"too_few_correspondences", "no_cluster", "prior_inconsistent",
+                                      "icp_not_converged", "icp_fitness", "low_overlap"};
+  EXPECT_TRUE(reasons.count(r.result.reason)) << "reason '" << r.result.reason << "'";
+}
+
+TEST(Match3d, FlatAndEmptyCloudsHaveNoKeypoints) {
+  const Match3dConfig config;
+  const SubmapFeaturesPtr flat = ComputeSubmapFeatures(0, *FlatScene(), config);
+  const SubmapFeaturesPtr empty = ComputeSubmapFeatures(1, Cloud(), config);
+  const SubmapFeaturesPtr rocky = ComputeSubmapFeatures(2, *RockyScene(3), config);
+  EXPECT_EQ(flat->reason, "no_keypoints");
+  EXPECT_EQ(empty->reason, "no_keypoints");
+  const Match3dMatcher matcher(config);
+  for (const auto& [q, m] : {std::pair{flat, rocky}, std::pair{rocky, flat}, std::pair{empty, empty}}) {
+    const Match3dResult r = matcher.MatchFeatures(*q, *m, Prior(Eigen::Isometry3d::Identity(), 0.2, 1.0));
+    EXPECT_FALSE(r.result.accepted);
+    EXPECT_EQ(r.result.reason, "no_keypoints") << "query " << q->submap_id << " match " << m->submap_id;
+    EXPECT_TRUE(r.result.cov.allFinite()) << "no NaN in a rejected result";
+    EXPECT_TRUE(r.result.T_query_match.matrix().allFinite());
+  }
+}
+
+TEST(Match3d, TooFewCorrespondencesWhenTheDescriptorThresholdIsTight) {
+  Match3dConfig config;
+  config.max_descriptor_dist2 = 1e-6;
+  const Pair pair = MovedPair(config);
+  const Match3dResult r = Match3dMatcher(config).MatchFeatures(*pair.query, *pair.match,
+                                                               Prior(Eigen::Isometry3d::Identity(), 0.2, 1.0));
+  EXPECT_EQ(r.result.reason, "too_few_correspondences") << r.correspondences;
+}
+
+TEST(Match3d, IcpFitnessAndOverlapThresholdsReject) {
+  Match3dConfig config;
+  const Pair pair = MovedPair(config);
+  const UncertainPose prior = Prior(Eigen::Isometry3d::Identity(), 0.2, 1.0);
+  config.max_fitness_m = 1e-5;
+  EXPECT_EQ(Match3dMatcher(config).MatchFeatures(*pair.query, *pair.match, prior).result.reason, "icp_fitness");
+  config = Match3dConfig{};
+  config.overlap_dist_m = 0.002;  // 2 mm: the noisy copy's points are rarely that close
+  EXPECT_EQ(Match3dMatcher(config).MatchFeatures(*pair.query, *pair.match, prior).result.reason, "low_overlap");
+}
+
+TEST(Match3d, ApproximateSearchAgreesWithExactSearch) {
+  const Match3dConfig config;
+  const Pair pair = MovedPair(config);
+  const DescriptorMatches approx = MatchDescriptors(*pair.query, *pair.match, config, false);
+  const DescriptorMatches exact = MatchDescriptors(*pair.query, *pair.match, config, true);
+  ASSERT_GT(exact.correspondences->size(), 20u);
+  EXPECT_GT(Agreement(approx, exact), 0.8) << "FLANN with " << config.features.flann_trees << " trees, "
+                                           << config.flann_checks << " checks";
+  for (const auto& c : *exact.correspondences) EXPECT_LE(c.distance, config.max_descriptor_dist2);
+}
+
+TEST(Match3d, ChiSquareQuantilesOfSixDegreesOfFreedom) {
+  EXPECT_NEAR(ChiSquare6Quantile(0.95), 12.5916, 1e-3);
+  EXPECT_NEAR(ChiSquare6Quantile(0.99), 16.8119, 1e-3);
+  EXPECT_NEAR(ChiSquare6Quantile(0.5), 5.3481, 1e-3);
+}
+
+TEST(Match3d, GateUsesTheMahalanobisDistanceUnderThePriorCovariance) {
+  Match3dConfig config;
+  config.hypothesis_sigma_rad = 1e-6, config.hypothesis_sigma_m = 1e-6;
+  std::vector<Hypothesis> h(2);
+  h[0].T_query_match = Pose(0.3, 0, 0, 0);  // 3σ along x under σ = 0.1 m: d² = 9
+  h[1].T_query_match = Pose(0.0, 0.5, 0, 0);  // 5σ: d² = 25
+  GateByPrior(Prior(Eigen::Isometry3d::Identity(), 0.01, 0.1), config, &h);
+  EXPECT_NEAR(h[0].mahalanobis2, 9.0, 1e-3);
+  EXPECT_NEAR(h[1].mahalanobis2, 25.0, 1e-3);
+  EXPECT_TRUE(h[0].consistent) << "9 < χ²₆(0.997) ≈ 19.7";
+  EXPECT_FALSE(h[1].consistent);
+}
+
+}  // namespace
+}  // namespace regolith::slam
