@@ -1,5 +1,6 @@
 #include "slam/backend/pose_graph.h"
 
+#include "slam/backend/odometry_chain.h"
 #include "slam/backend/relative_pose_error.h"
 
 #include <ceres/loss_function.h>
@@ -38,18 +39,6 @@ const char* ToString(EdgeKind kind) {
 
 bool IsLoop(EdgeKind kind) { return kind == EdgeKind::kLoopKeyframe || kind == EdgeKind::kLoopSubmap; }
 
-bool PoseGraphConfig::IsValid(std::string* why) const {
-  std::ostringstream msg;
-  if (!(cauchy_scale > 0.0)) msg << "backend.cauchy_scale must be > 0, got " << cauchy_scale;
-  else if (max_iterations < 1) msg << "backend.max_iterations must be ≥ 1, got " << max_iterations;
-  else if (!(function_tolerance > 0.0)) msg << "backend.function_tolerance must be > 0, got " << function_tolerance;
-  else if (!(initial_trust_region_radius > 0.0)) msg << "backend.initial_trust_region_radius must be > 0, got " << initial_trust_region_radius;
-  else if (num_threads < 1) msg << "backend.num_threads must be ≥ 1, got " << num_threads;
-  else return true;
-  if (why) *why = msg.str();
-  return false;
-}
-
 PoseGraph::PoseGraph(const PoseGraphConfig& config)
     : config_(config),
       pose_manifold_(std::make_unique<
@@ -60,6 +49,7 @@ PoseGraph::PoseGraph(const PoseGraphConfig& config)
   options.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   options.enable_fast_removal = true;  // SetEdgeEnabled(false) removes residual blocks
   problem_ = std::make_unique<ceres::Problem>(options);
+  chain_ = std::make_unique<OdometryChain>();
 }
 
 PoseGraph::~PoseGraph() = default;
@@ -98,6 +88,11 @@ int PoseGraph::AddEdge(int64_t from, int64_t to, EdgeKind kind, const Eigen::Iso
   edge.cov = 0.5 * (cov + cov.transpose());
   edges_.push_back(edge);
   blocks_.push_back(nullptr);
+  if (kind == EdgeKind::kOdometry && chain_->Extends(from, to)) {
+    chain_->Append(from, to, edge.id, {edge.T_from_to, edge.cov});
+  } else {
+    off_chain_edges_.push_back(edge.id);
+  }
   AddResidualBlock(edge.id);
   return edge.id;
 }
@@ -118,6 +113,8 @@ void PoseGraph::SetEdgeEnabled(int edge_id, bool enabled) {
   EdgeInfo& edge = edges_[edge_id];
   if (edge.enabled == enabled) return;
   edge.enabled = enabled;
+  const auto p = chain_->Position(edge.to);
+  if (p && *p > 0 && chain_->EdgeAt(*p - 1) == edge_id) disabled_chain_edges_ += enabled ? -1 : 1;
   if (enabled) {
     AddResidualBlock(edge_id);
   } else {

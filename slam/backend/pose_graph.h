@@ -9,6 +9,8 @@
 // current estimates, so calling it after each new constraint is cheap.
 #include "slam/backend/pose_graph_types.h"
 
+#include <ceres/problem.h>  // ceres::Problem, ceres::ResidualBlockId
+
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -16,14 +18,12 @@
 #include <vector>
 
 namespace ceres {
-class Problem;
 class Manifold;
-namespace internal {
-class ResidualBlock;
-}  // namespace internal
 }  // namespace ceres
 
 namespace regolith::slam {
+
+class OdometryChain;
 
 class PoseGraph {
  public:
@@ -52,8 +52,13 @@ class PoseGraph {
 
   /// Error of one edge at the current estimates (also for disabled edges).
   EdgeResidual Residual(int edge_id) const;
-  /// Marginal covariances of T_ref_node for each id (ceres::Covariance, sparse QR).
+  /// Covariances of T_ref_node for each id, at a cost independent of the graph size when ref
+  /// and ids are on the odometry chain: exact chain composition where no loop lies between
+  /// ref and the node, a bounded local marginal otherwise (pose_graph_local_covariance.cpp);
+  /// falls back to ComputeRelativeCovariancesCeres for nodes off the chain.
   RelativeCovariances ComputeRelativeCovariances(int64_t ref, const std::vector<int64_t>& ids);
+  /// The full marginals (ceres::Covariance, sparse QR over the whole Jacobian): O(graph).
+  RelativeCovariances ComputeRelativeCovariancesCeres(int64_t ref, const std::vector<int64_t>& ids);
 
  private:
   struct Node {
@@ -63,6 +68,7 @@ class PoseGraph {
   Node& GetNode(int64_t id);
   const Node& GetNode(int64_t id) const;
   void AddResidualBlock(int edge_id);
+  bool LocalMarginal(int64_t ref, const std::vector<int64_t>& ids, RelativeCovariances* out) const;
 
   PoseGraphConfig config_;
   std::unique_ptr<ceres::Manifold> pose_manifold_;
@@ -71,7 +77,10 @@ class PoseGraph {
   int64_t fixed_node_ = -1;
   bool has_fixed_node_ = false;
   std::vector<EdgeInfo> edges_;
-  std::vector<ceres::internal::ResidualBlock*> blocks_;  // per edge; nullptr while disabled
+  std::vector<ceres::ResidualBlockId> blocks_;  // per edge; nullptr while disabled
+  std::unique_ptr<OdometryChain> chain_;        // the odometry chain, for relative covariances
+  std::vector<int> off_chain_edges_;            // every edge that is not a chain edge
+  int disabled_chain_edges_ = 0;
 };
 
 }  // namespace regolith::slam

@@ -40,8 +40,9 @@ Matrix6d Cross(const ceres::Covariance& covariance, const NodeBlock& a, const No
 
 }  // namespace
 
-RelativeCovariances PoseGraph::ComputeRelativeCovariances(int64_t ref, const std::vector<int64_t>& ids) {
+RelativeCovariances PoseGraph::ComputeRelativeCovariancesCeres(int64_t ref, const std::vector<int64_t>& ids) {
   RelativeCovariances out;
+  out.method = "ceres";
   auto block_of = [this](int64_t id) {
     NodeBlock b{GetNode(id).x, Matrix6d::Zero(), Pose(id)};
     b.J.topLeftCorner<3, 3>() = 2.0 * b.T.linear().transpose();

@@ -2,6 +2,7 @@
 // Value types of the pose graph: node/edge kinds, the solver config and per-call results.
 // Covariances are of right perturbations in tangent order [rotation, translation]
 // (slam/common/se3.h).
+#include "slam/common/config_fields.h"
 #include "slam/common/se3.h"
 
 #include <cstdint>
@@ -30,7 +31,22 @@ struct PoseGraphConfig {
   /// than with Ceres' default 1e4); LM still rejects steps that raise the cost.
   double initial_trust_region_radius = 1e8;
   int num_threads = 1;               ///< Ceres threads [-]
-  bool IsValid(std::string* why) const;
+  /// Relative covariances across loops: at most this many loop edges (those nearest along the
+  /// chain to the queried submaps) enter the local marginal; the others are dropped, which can
+  /// only enlarge the covariance (pose_graph_local_covariance.cpp) [edges].
+  int covariance_max_loops = 8;
+  template <class V>
+  void VisitFields(V& v) {
+    using config::Bound;
+    v.Num("cauchy_scale", cauchy_scale, "σ", Bound::Positive(), "Cauchy scale c on the whitened loop residual");
+    v.Num("max_iterations", max_iterations, "-", Bound::Closed(1, 100000), "Levenberg–Marquardt iterations per Optimize()");
+    v.Num("function_tolerance", function_tolerance, "-", Bound::Positive(), "stop when the relative cost change is below this");
+    v.Num("num_threads", num_threads, "-", Bound::Closed(1, 256), "Ceres threads");
+    v.Num("initial_trust_region_radius", initial_trust_region_radius, "-", Bound::Positive(), "Levenberg–Marquardt initial trust-region radius");
+    v.Num("covariance_max_loops", covariance_max_loops, "edges", Bound::Closed(0, 1000),
+          "loop edges nearest to the queried submaps in the local marginal of relative covariances");
+  }
+  bool IsValid(std::string* why) const { return config::Validate(*this, why); }
 };
 
 struct OptimizeSummary {
@@ -60,7 +76,10 @@ struct EdgeResidual {
 /// Covariance of T_ref_node for each requested node (marginals of the graph, first order).
 struct RelativeCovariances {
   bool ok = false;
-  std::string reason;                              ///< why Ceres could not compute them
+  std::string reason;                              ///< why they could not be computed
+  /// How: "chain" (exact chain composition for all), "local" (some through the local
+  /// marginal), or "ceres" (the full marginal of the graph).
+  std::string method;
   std::map<int64_t, UncertainPose> T_ref_node;     ///< node id → T_ref_node with its covariance
 };
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -98,7 +99,8 @@ Vector6d Ominus(const Eigen::Isometry3d& T_a, const Eigen::Isometry3d& T_b) {
 
 // T_ab·Exp(ξ_ab)·T_bc·Exp(ξ_bc) = T_ab·T_bc·Exp(Ad(T_bc⁻¹)ξ_ab)·Exp(ξ_bc)
 //                               ≈ T_ac·Exp(Ad(T_bc⁻¹)ξ_ab + ξ_bc)   (first order).
-PoseJacobians ComposeJacobians(const Eigen::Isometry3d& T_a_b, const Eigen::Isometry3d& T_b_c) {
+// The Jacobians do not depend on T_a_b (test_se3_jacobians.cpp checks this numerically).
+PoseJacobians ComposeJacobians(const Eigen::Isometry3d& /*T_a_b*/, const Eigen::Isometry3d& T_b_c) {
   PoseJacobians J;
   J.J_first = Adjoint(T_b_c.inverse());
   J.J_second = Matrix6d::Identity();
@@ -149,6 +151,34 @@ bool IsCovariance(const Matrix6d& cov, double tol) {
   const Eigen::SelfAdjointEigenSolver<Matrix6d> es(0.5 * (cov + cov.transpose()));
   const double max_ev = std::max(es.eigenvalues().maxCoeff(), 0.0);
   return es.eigenvalues().minCoeff() >= -tol * std::max(1.0, max_ev);
+}
+
+std::string CovarianceError(const Matrix6d& cov, double tol) {
+  std::ostringstream why;
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c)
+      if (!std::isfinite(cov(r, c))) {
+        why << "non-finite entry (" << r << ", " << c << ") = " << cov(r, c);
+        return why.str();
+      }
+  const double asym = (cov - cov.transpose()).norm();
+  if (asym > tol * std::max(1.0, cov.norm())) {
+    why << "not symmetric: |Σ − Σᵀ| = " << asym;
+    return why.str();
+  }
+  const Eigen::SelfAdjointEigenSolver<Matrix6d> es(0.5 * (cov + cov.transpose()));
+  const double min_ev = es.eigenvalues().minCoeff(), max_ev = std::max(es.eigenvalues().maxCoeff(), 0.0);
+  if (min_ev < -tol * std::max(1.0, max_ev)) {
+    why << "indefinite: eigenvalue " << min_ev << " (largest " << max_ev << ")";
+    return why.str();
+  }
+  return "";
+}
+
+double WorstSigma(const Matrix3d& block) {
+  if (!block.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  const double max_ev = Eigen::SelfAdjointEigenSolver<Matrix3d>(0.5 * (block + block.transpose())).eigenvalues().maxCoeff();
+  return std::sqrt(std::max(0.0, max_ev));
 }
 
 }  // namespace regolith::slam

@@ -20,6 +20,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <string>
 
 namespace regolith::slam {
 
@@ -78,5 +79,12 @@ UncertainPose Inverse(const UncertainPose& a_b);
 
 /// Symmetrises and checks a covariance is positive semi-definite (eigenvalues ≥ −tol·max).
 bool IsCovariance(const Matrix6d& cov, double tol = 1e-9);
+/// Empty when `cov` is a covariance (finite, symmetric, eigenvalues ≥ −tol·max), else why not,
+/// e.g. "non-finite entry (3, 3) = nan" or "indefinite: eigenvalue -0.02 (largest 0.5)".
+/// Callers report it as an error; a covariance is never clamped to PSD quietly.
+std::string CovarianceError(const Matrix6d& cov, double tol = 1e-9);
+/// 1σ along the worst direction of a 3×3 covariance block, √λmax; NaN when the block has a
+/// non-finite entry, so that `!(sigma <= bound)` fires on it.
+double WorstSigma(const Matrix3d& block);
 
 }  // namespace regolith::slam

@@ -24,6 +24,19 @@ struct OdometryEstimate {
   UncertainPose Pose() const { return {T_odom_body, cov}; }
 };
 
+/// The motion between two frames of one odometry run with the covariance of that motion alone
+/// (what a pose-graph edge between the two frames needs): T_from_to maps the body at t_to_ns
+/// into the body at t_from_ns, and T_gt_from_to = T_from_to·Exp(ζ), ζ ~ N(0, T_from_to.cov)
+/// [rad², rad·m, m²]. Not Σ_to − Ad·Σ_from·Adᵀ: the two absolute covariances are correlated,
+/// and their difference is neither accurate nor guaranteed positive semi-definite.
+struct OdometryMotion {
+  bool valid = false;  ///< false: see `reason`
+  std::string reason;  ///< why there is no motion (empty when valid)
+  int64_t t_from_ns = 0;  ///< the earlier frame [ns]
+  int64_t t_to_ns = 0;    ///< the latest frame [ns]
+  UncertainPose T_from_to;
+};
+
 /// Odometry consuming the sensor stream; ProcessFrame is called once per stereo frame after
 /// all IMU samples up to the frame time were passed to ProcessImu. Synchronous, deterministic.
 class Odometry {
@@ -33,6 +46,9 @@ class Odometry {
   virtual std::string Name() const = 0;
   virtual void ProcessImu(const ImuSample& sample) = 0;
   virtual OdometryEstimate ProcessFrame(const StereoFrame& frame) = 0;
+  /// The motion from the frame at t_from_ns (a time ProcessFrame returned a valid estimate
+  /// for) to the latest frame. Invalid, with the reason, for an unknown time.
+  virtual OdometryMotion MotionSince(int64_t t_from_ns) const = 0;
 };
 
 }  // namespace regolith::slam

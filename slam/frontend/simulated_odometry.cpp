@@ -1,39 +1,22 @@
 #include "slam/frontend/simulated_odometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include "slam/common/random.h"
 
 namespace regolith::slam {
 namespace {
 
-bool Fail(std::string* why, const std::string& message) {
-  if (why) *why = message;
-  return false;
+/// Per-metre variances of the body-frame increment, [roll, pitch, yaw, x, y, z].
+Vector6d StepVariancePerMetre(const SimulatedOdometryConfig& c) {
+  const double rp = c.sigma_roll_pitch_rad_sqrt_m, yaw = c.sigma_yaw_rad_sqrt_m;
+  const double xy = c.sigma_xy_m_sqrt_m, z = c.sigma_z_m_sqrt_m;
+  Vector6d v;
+  v << rp * rp, rp * rp, yaw * yaw, xy * xy, xy * xy, z * z;
+  return v;
 }
-
-uint64_t Mix64(uint64_t z) {  // SplitMix64 finaliser
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
-}
-
-/// Deterministic normal draws from (seed, stream, index), independent of the std library.
-class StreamRng {
- public:
-  StreamRng(uint64_t seed, const char* stream, uint64_t index) {
-    uint64_t h = 0xcbf29ce484222325ULL;  // FNV-1a of the stream name
-    for (const char* c = stream; *c; ++c) h = (h ^ static_cast<uint8_t>(*c)) * 0x100000001b3ULL;
-    state_ = Mix64(Mix64(seed ^ h) + index);
-  }
-  double Uniform() { return static_cast<double>(Mix64(state_ += 0x9e3779b97f4a7c15ULL) >> 11) * 0x1.0p-53; }
-  double Normal() {  // Box–Muller
-    const double u1 = 1.0 - Uniform(), u2 = Uniform();
-    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
-  }
-
- private:
-  uint64_t state_ = 0;
-};
 
 Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double s) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -44,18 +27,9 @@ Eigen::Isometry3d Interpolate(const Eigen::Isometry3d& a, const Eigen::Isometry3
 
 }  // namespace
 
-bool SimulatedOdometryConfig::IsValid(std::string* why) const {
-  const double sigmas[] = {sigma_yaw_rad_sqrt_m, sigma_roll_pitch_rad_sqrt_m, sigma_xy_m_sqrt_m,
-                           sigma_z_m_sqrt_m};
-  for (double s : sigmas)
-    if (!(s >= 0.0 && std::isfinite(s)))
-      return Fail(why, "simulated_odometry: every sigma must be finite and >= 0, got " + std::to_string(s));
-  return true;
-}
-
 SimulatedOdometry::SimulatedOdometry(const SimulatedOdometryConfig& config) : config_(config) {
   std::string why;
-  if (!config_.IsValid(&why)) throw std::invalid_argument(why);
+  if (!config_.IsValid(&why)) throw std::invalid_argument("SimulatedOdometry: simulated_odometry." + why);
 }
 
 void SimulatedOdometry::AddGroundTruth(int64_t t_ns, const Eigen::Isometry3d& T_world_body) {
@@ -88,32 +62,94 @@ OdometryEstimate SimulatedOdometry::Update(int64_t t_ns, const Eigen::Isometry3d
     out.reason = os.str();
     return out;
   }
+  double ds = 0.0;
   if (started_) {
-    const double ds = (T_world_body.translation() - T_gt_last_.translation()).norm();
+    ds = (T_world_body.translation() - T_gt_last_.translation()).norm();
     distance_m_ += ds;
-    Vector6d sigma_sq;  // per metre, [roll, pitch, yaw, x, y, z] in the body frame
-    const double rp = config_.sigma_roll_pitch_rad_sqrt_m, yaw = config_.sigma_yaw_rad_sqrt_m;
-    const double xy = config_.sigma_xy_m_sqrt_m, z = config_.sigma_z_m_sqrt_m;
-    sigma_sq << rp * rp, rp * rp, yaw * yaw, xy * xy, xy * xy, z * z;
+    const Vector6d sigma_sq = StepVariancePerMetre(config_);
     StreamRng rng(config_.seed, "simulated_odometry", static_cast<uint64_t>(frame_index_));
     Vector6d w;
     for (int i = 0; i < 6; ++i) w[i] = std::sqrt(sigma_sq[i] * ds) * rng.Normal();
     if (!w.isZero(0.0)) D_ = D_ * ExpSE3(Adjoint(T_world_body) * w);  // skip: exact GT at zero drift
-    const Eigen::Isometry3d T_est = D_ * T_world_body;
-    // First-order propagation of the same model along the estimated increment.
-    const UncertainPose step{T_est_last_.inverse() * T_est, Matrix6d(sigma_sq.asDiagonal()) * ds};
-    cov_ = Compose({T_est_last_, cov_}, step).cov;
+    if (!D_.matrix().isIdentity(0.0)) DecayTilt(T_world_body, TiltDecay(ds));
   }
   started_ = true;
   ++frame_index_;
   last_t_ns_ = t_ns;
   T_gt_last_ = T_world_body;
   T_est_last_ = D_ * T_world_body;
+  history_.push_back({t_ns, T_est_last_, ds, Matrix6d::Zero()});
+  if (history_.size() > 1) {
+    const Transition step = StepTransition(history_.size() - 1);
+    cov_ = step.F * cov_ * step.F.transpose() + step.N;
+    cov_ = 0.5 * (cov_ + cov_.transpose());
+  }
+  history_.back().cov = cov_;
   out.valid = true;
   out.T_odom_body = T_est_last_;
   out.cov = cov_;
   // The odometry frame is gravity aligned by construction, so gravity is -z of the odom frame.
   out.gravity_body = T_est_last_.linear().transpose() * -Eigen::Vector3d::UnitZ();
+  return out;
+}
+
+// a = σ_s/√(σ_s² + σ_rp²·Δs): the stationary variance σ_s² of δθ ← a·(δθ + w) is exact for any step.
+double SimulatedOdometry::TiltDecay(double ds_m) const {
+  const double s2 = std::pow(config_.roll_pitch_stationary_sigma_rad, 2);
+  const double q = std::pow(config_.sigma_roll_pitch_rad_sqrt_m, 2) * ds_m;
+  return s2 + q > 0.0 ? std::sqrt(s2 / (s2 + q)) : 1.0;
+}
+
+// Scales the world-frame tilt (x, y) of the attitude error by a, keeping the position: the
+// attitude is corrected about the body origin, as a gravity update of a VIO would.
+void SimulatedOdometry::DecayTilt(const Eigen::Isometry3d& T_world_body, double a) {
+  if (a == 1.0) return;
+  Eigen::Isometry3d T_est = D_ * T_world_body;
+  Vector3d dtheta = LogSO3(T_world_body.linear() * T_est.linear().transpose());  // R_gt = Exp(δθ)·R_est
+  dtheta.head<2>() *= a;
+  T_est.linear() = ExpSO3(-dtheta) * T_world_body.linear();
+  D_ = T_est * T_world_body.inverse();
+}
+
+SimulatedOdometry::Transition SimulatedOdometry::StepTransition(size_t k) const {
+  const Frame& prev = history_[k - 1];
+  const Frame& cur = history_[k];
+  const double a = TiltDecay(cur.ds_m);
+  const Matrix3d R = cur.T_odom_body.linear();
+  Matrix6d G = Matrix6d::Identity();
+  G.topLeftCorner<3, 3>() = R.transpose() * Eigen::Vector3d(a, a, 1.0).asDiagonal() * R;
+  const Matrix6d Q = StepVariancePerMetre(config_).asDiagonal();
+  Transition t;
+  t.F = G * Adjoint((prev.T_odom_body.inverse() * cur.T_odom_body).inverse());
+  t.N = G * Q * cur.ds_m * G.transpose();
+  return t;
+}
+
+OdometryMotion SimulatedOdometry::MotionSince(int64_t t_from_ns) const {
+  OdometryMotion out;
+  out.t_from_ns = t_from_ns;
+  const auto it = std::lower_bound(history_.begin(), history_.end(), t_from_ns,
+                                   [](const Frame& f, int64_t t) { return f.t_ns < t; });
+  if (it == history_.end() || it->t_ns != t_from_ns) {
+    out.reason = "simulated odometry: no frame at t_ns=" + std::to_string(t_from_ns);
+    return out;
+  }
+  const size_t from = static_cast<size_t>(it - history_.begin()), last = history_.size() - 1;
+  if (!cache_.valid || cache_.from != from || cache_.upto > last) cache_ = MotionCache{from, from, true};
+  for (size_t k = cache_.upto + 1; k <= last; ++k) {
+    const Transition step = StepTransition(k);
+    cache_.Phi = step.F * cache_.Phi;
+    cache_.N = step.F * cache_.N * step.F.transpose() + step.N;
+  }
+  cache_.upto = last;
+  const Frame& f = history_[from];
+  const Eigen::Isometry3d T = f.T_odom_body.inverse() * history_[last].T_odom_body;
+  const Matrix6d B = cache_.Phi - Adjoint(T.inverse());  // zero for a pure random walk
+  out.valid = true;
+  out.t_to_ns = history_[last].t_ns;
+  out.T_from_to.T = T;
+  out.T_from_to.cov = B * f.cov * B.transpose() + cache_.N;
+  out.T_from_to.cov = 0.5 * (out.T_from_to.cov + out.T_from_to.cov.transpose());
   return out;
 }
 

@@ -3,6 +3,8 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
@@ -20,19 +22,20 @@ Eigen::Vector3i Index(const Eigen::Vector3f& p, double cell) {
   return (p.cast<double>() / cell).array().floor().cast<int>();
 }
 
-// Spatial hash with bucket size = radius: any point within the radius of a query lies in one
+// Spatial hash with bucket size ≥ radius: any point within the radius of a query lies in one
 // of the 27 buckets around the query's bucket.
 class RadiusGrid {
  public:
-  RadiusGrid(const std::vector<Eigen::Vector3f>& points, double radius) : radius_(radius) {
+  RadiusGrid(const std::vector<Eigen::Vector3f>& points, double bucket) : bucket_(bucket) {
     for (const auto& p : points) {
-      const Eigen::Vector3i i = Index(p, radius_);
+      const Eigen::Vector3i i = Index(p, bucket_);
       buckets_[Key(i.x(), i.y(), i.z())].push_back(p);
     }
   }
-  bool HasNeighbour(const Eigen::Vector3f& q) const {
-    const Eigen::Vector3i c = Index(q, radius_);
-    const float r2 = static_cast<float>(radius_ * radius_);
+  double bucket() const { return bucket_; }
+  bool HasNeighbour(const Eigen::Vector3f& q, double radius) const {
+    const Eigen::Vector3i c = Index(q, bucket_);
+    const float r2 = static_cast<float>(radius * radius);
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dz = -1; dz <= 1; ++dz) {
@@ -45,9 +48,19 @@ class RadiusGrid {
   }
 
  private:
-  double radius_;
+  double bucket_;
   std::unordered_map<int64_t, std::vector<Eigen::Vector3f>> buckets_;
 };
+
+/// Fraction of `cells_a` (a's frame) within radius of a cell in `grid_b` (b's frame).
+double Fraction(const std::vector<Eigen::Vector3f>& cells_a, const RadiusGrid& grid_b,
+                const Eigen::Isometry3d& T_b_a, double radius) {
+  if (cells_a.empty()) return 0.0;
+  const Eigen::Isometry3f T = T_b_a.cast<float>();
+  size_t hits = 0;
+  for (const auto& p : cells_a) hits += grid_b.HasNeighbour(T * p, radius) ? 1 : 0;
+  return static_cast<double>(hits) / cells_a.size();
+}
 
 double MaxEigenvalue(const Matrix3d& m) {
   return Eigen::SelfAdjointEigenSolver<Matrix3d>(0.5 * (m + m.transpose())).eigenvalues().maxCoeff();
@@ -80,31 +93,30 @@ SubmapFootprint MakeFootprint(int64_t id, const Eigen::Isometry3d& T_world_subma
   return out;
 }
 
-bool CandidateConfig::IsValid(std::string* why) const {
-  std::ostringstream msg;
-  if (min_separation < 1) msg << "candidates.min_separation must be ≥ 1, got " << min_separation;
-  else if (!(match_radius_m > 0.0)) msg << "candidates.match_radius_m must be > 0, got " << match_radius_m;
-  else if (!(sigma_scale >= 0.0)) msg << "candidates.sigma_scale must be ≥ 0, got " << sigma_scale;
-  else if (!(max_inflation_m >= 0.0)) msg << "candidates.max_inflation_m must be ≥ 0, got " << max_inflation_m;
-  else if (!(min_score >= 0.0 && min_score <= 1.0)) msg << "candidates.min_score must be in [0, 1], got " << min_score;
-  else return true;
-  if (why) *why = msg.str();
-  return false;
+double CellDisplacementSigma(const Matrix6d& cov_new_old, double radius_m) {
+  if (!cov_new_old.allFinite()) return std::numeric_limits<double>::quiet_NaN();
+  return std::sqrt(std::max(0.0, MaxEigenvalue(cov_new_old.bottomRightCorner<3, 3>()))) +
+         radius_m * std::sqrt(std::max(0.0, MaxEigenvalue(cov_new_old.topLeftCorner<3, 3>())));
 }
 
 double OverlapFraction(const std::vector<Eigen::Vector3f>& cells_a,
                        const std::vector<Eigen::Vector3f>& cells_b, const Eigen::Isometry3d& T_a_b,
                        double radius_m) {
   if (cells_a.empty() || cells_b.empty()) return 0.0;
-  const Eigen::Isometry3f T = T_a_b.cast<float>();
-  std::vector<Eigen::Vector3f> b_in_a;
-  b_in_a.reserve(cells_b.size());
-  for (const auto& p : cells_b) b_in_a.push_back(T * p);
-  const RadiusGrid grid(b_in_a, radius_m);
-  size_t hits = 0;
-  for (const auto& p : cells_a) hits += grid.HasNeighbour(p) ? 1 : 0;
-  return static_cast<double>(hits) / cells_a.size();
+  return Fraction(cells_a, RadiusGrid(cells_b, radius_m), T_a_b.inverse(), radius_m);
 }
+
+// A footprint with its hash grids in its own frame, built on first use per bucket level.
+struct CandidateQueue::Entry {
+  SubmapFootprint footprint;
+  std::map<int, std::unique_ptr<RadiusGrid>> grids;  ///< level l: bucket r₀·2^l
+  const RadiusGrid& Grid(double radius, double base) {
+    const int level = std::max(0, static_cast<int>(std::ceil(std::log2(radius / base) - 1e-12)));
+    auto& grid = grids[level];
+    if (!grid) grid = std::make_unique<RadiusGrid>(footprint.cells_submap, base * std::ldexp(1.0, level));
+    return *grid;
+  }
+};
 
 CandidateQueue::CandidateQueue(const CandidateConfig& config) : config_(config) {
   std::string why;
@@ -118,21 +130,26 @@ bool CandidateQueue::WorseFirst::operator()(const Candidate& a, const Candidate&
   return a.match_id > b.match_id;
 }
 
-Candidate CandidateQueue::Score(const SubmapFootprint& query, const SubmapFootprint& match,
-                                const Matrix6d& cov) const {
+Candidate CandidateQueue::Score(Entry& query_entry, Entry& match_entry, const Matrix6d& cov) const {
+  const SubmapFootprint& query = query_entry.footprint;
+  const SubmapFootprint& match = match_entry.footprint;
   Candidate c;
   c.query_id = query.id;
   c.match_id = match.id;
   c.T_query_match.T = query.T_world_submap.inverse() * match.T_world_submap;
   c.T_query_match.cov = cov;
-  const double sigma2 = std::max(0.0, MaxEigenvalue(cov.bottomRightCorner<3, 3>())) +
-                        std::max(0.0, MaxEigenvalue(cov.topLeftCorner<3, 3>())) * match.radius_m * match.radius_m;
-  c.radius_m = config_.match_radius_m + std::min(config_.sigma_scale * std::sqrt(sigma2), config_.max_inflation_m);
+  const double sigma = CellDisplacementSigma(cov, match.radius_m);  // the header's bound
+  const double inflation = std::isfinite(sigma) ? std::min(config_.sigma_scale * sigma, config_.max_inflation_m)
+                                                : config_.max_inflation_m;
+  c.radius_m = config_.match_radius_m + inflation;
   if (!SpheresWithin(query, match, c.radius_m)) return c;  // cannot overlap
   // The fraction relative to either submap, whichever is larger: a short submap wholly inside a
-  // long one overlaps fully even though it covers little of the long one.
-  const double q_in_m = OverlapFraction(query.cells_submap, match.cells_submap, c.T_query_match.T, c.radius_m);
-  const double m_in_q = OverlapFraction(match.cells_submap, query.cells_submap, c.T_query_match.T.inverse(), c.radius_m);
+  // long one overlaps fully even though it covers little of the long one. Each side's cells go
+  // into the other's frame and are looked up in the other's own grid.
+  const double base = config_.match_radius_m;
+  const double q_in_m =
+      Fraction(query.cells_submap, match_entry.Grid(c.radius_m, base), c.T_query_match.T.inverse(), c.radius_m);
+  const double m_in_q = Fraction(match.cells_submap, query_entry.Grid(c.radius_m, base), c.T_query_match.T, c.radius_m);
   c.score = std::max(q_in_m, m_in_q);
   return c;
 }
@@ -150,29 +167,31 @@ std::vector<int64_t> CandidateQueue::PossibleMatches(const SubmapFootprint& subm
   std::vector<int64_t> ids;
   const double reach = config_.match_radius_m + config_.max_inflation_m;
   for (const auto& [id, old] : submaps_)
-    if (Eligible(submap, id) && SpheresWithin(submap, old, reach)) ids.push_back(id);
+    if (Eligible(submap, id) && SpheresWithin(submap, old->footprint, reach)) ids.push_back(id);
   return ids;
 }
 
 std::vector<Candidate> CandidateQueue::AddSubmap(const SubmapFootprint& submap,
                                                  const std::map<int64_t, Matrix6d>& cov_new_old) {
   if (submaps_.count(submap.id)) throw std::invalid_argument("CandidateQueue: submap " + std::to_string(submap.id) + " added twice");
+  auto entry = std::make_shared<Entry>();
+  entry->footprint = submap;
   std::vector<Candidate> scored;
   for (const auto& [id, old] : submaps_) {
     if (!Eligible(submap, id)) continue;
     const auto it = cov_new_old.find(id);
-    const Candidate c = Score(submap, old, it == cov_new_old.end() ? Matrix6d::Zero() : it->second);
+    const Candidate c = Score(*entry, *old, it == cov_new_old.end() ? Matrix6d::Zero() : it->second);
     if (c.score >= config_.min_score && c.score > 0.0) queue_.push(c);
     scored.push_back(c);
   }
-  submaps_.emplace(submap.id, submap);
+  submaps_.emplace(submap.id, std::move(entry));
   return scored;
 }
 
 void CandidateQueue::UpdatePose(int64_t id, const Eigen::Isometry3d& T_world_submap) {
   const auto it = submaps_.find(id);
   if (it == submaps_.end()) throw std::invalid_argument("CandidateQueue: no submap " + std::to_string(id));
-  it->second.T_world_submap = T_world_submap;
+  it->second->footprint.T_world_submap = T_world_submap;
 }
 
 std::optional<Candidate> CandidateQueue::Pop() {

@@ -5,19 +5,29 @@
 // the overlap score is the fraction of occupied cells of one submap that lie within a match
 // radius of the other's cells, both brought into the newer submap's frame by the current
 // estimates. The radius grows with the relative pose uncertainty from the pose graph, so that
-// a drifted revisit is still proposed: r = r₀ + min(k·σ, r_max), where σ bounds the 1σ
-// displacement of a cell at the older submap's radius R under a right perturbation [φ; ρ] of
-// T_new_old: σ² = λmax(Σ_ρρ) + λmax(Σ_φφ)·R². Pairs scoring above a threshold enter a priority
-// queue, best first. Inputs are plain Eigen types (no PCL), so any cloud type can feed it.
+// a drifted revisit is still proposed: r = r₀ + min(k·σ, r_max). σ bounds the 1σ displacement
+// of every cell p within the older submap's radius R under a right perturbation [φ; ρ] of
+// T_new_old, δ = R_new_old·(ρ − [p]×φ), along any direction u:
+//     sd(uᵀδ) ≤ sd(aᵀρ) + sd(bᵀφ) ≤ √λmax(Σ_ρρ) + R·√λmax(Σ_φφ) = σ   (a = Rᵀu, |b| ≤ |p| ≤ R),
+// whatever the rotation–translation cross-covariance (which odometry makes strong: yaw with
+// lateral position; σ² = λρ + R²·λφ would under-estimate it by up to √2). Hence, per cell,
+//     P(|uᵀδ| ≤ k·σ) ≥ P(|N(0,1)| ≤ k) (95.4 % at k = 2),  P(|δ| ≤ k·σ) ≥ P(χ²₃ ≤ k²) (73.9 %).
+// R is the older (match) submap's radius for both overlap directions: the query cells that can
+// overlap lie within the match's extent. A non-finite covariance inflates by r_max. Pairs
+// scoring above a threshold enter a priority queue, best first. Every submap's hash grid is
+// built once in its own frame (one per bucket size needed, r₀·2^l) and reused for every pair.
+// Inputs are plain Eigen types (no PCL), so any cloud type can feed it.
 //
 // Per finished submap s (covariances of T_s_i are what PoseGraph::ComputeRelativeCovariances
 // returns with ref = s):
 //   ids = queue.PossibleMatches(fp_s);  rel = graph.ComputeRelativeCovariances(s, ids);
 //   queue.AddSubmap(fp_s, {i → rel.T_ref_node[i].cov});  while (auto c = queue.Pop()) match(*c);
+#include "slam/common/config_fields.h"
 #include "slam/common/se3.h"
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <queue>
 #include <string>
@@ -43,7 +53,16 @@ struct CandidateConfig {
   double sigma_scale = 2.0;      ///< k: the radius grows by k·σ of the relative pose [-]
   double max_inflation_m = 3.0;  ///< r_max: cap on the uncertainty inflation [m]
   double min_score = 0.3;        ///< overlap fraction needed to queue a pair [-]
-  bool IsValid(std::string* why) const;
+  template <class V>
+  void VisitFields(V& v) {
+    using config::Bound;
+    v.Num("min_separation", min_separation, "submaps", Bound::Closed(1, 1000000), "skip pairs with |id_i − id_j| < this (neighbours in time)");
+    v.Num("match_radius_m", match_radius_m, "m", Bound::Positive(), "r₀: a cell overlaps when another's cell is this close");
+    v.Num("sigma_scale", sigma_scale, "-", Bound::NonNegative(), "k: the radius grows by k·σ of the relative pose");
+    v.Num("max_inflation_m", max_inflation_m, "m", Bound::NonNegative(), "r_max: cap on the uncertainty inflation");
+    v.Num("min_score", min_score, "-", Bound::Closed(0, 1), "overlap fraction needed to queue a pair");
+  }
+  bool IsValid(std::string* why) const { return config::Validate(*this, why); }
 };
 
 struct Candidate {
@@ -53,6 +72,9 @@ struct Candidate {
   double radius_m = 0.0;    ///< match radius used, r₀ + inflation [m]
   UncertainPose T_query_match;  ///< prior relative pose from the estimates, covariance from the graph
 };
+
+/// σ of the cell displacement bound above, (√λmax(Σ_ρρ) + R·√λmax(Σ_φφ)) [m]; NaN if Σ is not finite.
+double CellDisplacementSigma(const Matrix6d& cov_new_old, double radius_m);
 
 /// Fraction of `a`'s cells within radius_m of a cell of `b`, `b` given in a's frame via T_a_b.
 double OverlapFraction(const std::vector<Eigen::Vector3f>& cells_a,
@@ -84,12 +106,13 @@ class CandidateQueue {
   struct WorseFirst {
     bool operator()(const Candidate& a, const Candidate& b) const;
   };
-  Candidate Score(const SubmapFootprint& query, const SubmapFootprint& match, const Matrix6d& cov) const;
+  struct Entry;  // a footprint and its grids
+  Candidate Score(Entry& query, Entry& match, const Matrix6d& cov) const;  ///< fills the grids' cache
   bool Eligible(const SubmapFootprint& query, int64_t old_id) const;
   static bool SpheresWithin(const SubmapFootprint& a, const SubmapFootprint& b, double radius_m);
 
   CandidateConfig config_;
-  std::map<int64_t, SubmapFootprint> submaps_;
+  std::map<int64_t, std::shared_ptr<Entry>> submaps_;
   std::priority_queue<Candidate, std::vector<Candidate>, WorseFirst> queue_;
 };
 

@@ -1,29 +1,11 @@
 #include "slam/submap/submap_builder.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
 namespace regolith::slam {
 namespace {
-
-bool Fail(std::string* why, const std::string& message) {
-  if (why) *why = message;
-  return false;
-}
-
-/// Symmetrises and clamps negative eigenvalues (round-off of a covariance difference) to 0.
-Matrix6d ProjectToPsd(const Matrix6d& cov) {
-  const Matrix6d sym = 0.5 * (cov + cov.transpose());
-  Eigen::SelfAdjointEigenSolver<Matrix6d> eig(sym);
-  return eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
-}
-
-/// 1σ along the worst direction of a 3×3 block.
-double WorstSigma(const Eigen::Matrix3d& block) {
-  return std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(block).eigenvalues().maxCoeff()));
-}
 
 /// Gravity-aligned frame at the body pose: z against gravity, x = body x made horizontal.
 Eigen::Isometry3d GravityAligned(const OdometryEstimate& odom) {
@@ -42,30 +24,10 @@ double RotationAngle(const Eigen::Matrix3d& R) { return Eigen::AngleAxisd(R).ang
 
 }  // namespace
 
-bool SubmapBuilderConfig::IsValid(std::string* why) const {
-  if (!(max_path_m > 0.0)) return Fail(why, "submap.max_path_m must be > 0, got " + std::to_string(max_path_m));
-  if (!(max_position_sigma_m > 0.0 && max_rotation_sigma_rad > 0.0))
-    return Fail(why, "submap.max_position_sigma_m and max_rotation_sigma_rad must be > 0");
-  if (!(voxel_leaf_m > 0.0)) return Fail(why, "submap.voxel_leaf_m must be > 0, got " + std::to_string(voxel_leaf_m));
-  if (min_voxel_frames < 1) return Fail(why, "submap.min_voxel_frames must be >= 1, got " + std::to_string(min_voxel_frames));
-  if (!(keyframe_translation_m > 0.0 && keyframe_rotation_rad > 0.0))
-    return Fail(why, "submap.keyframe_translation_m and keyframe_rotation_rad must be > 0");
-  return keyframe.IsValid(why);
-}
-
 SubmapBuilder::SubmapBuilder(const SubmapBuilderConfig& config, const StereoCalibration& calib)
     : config_(config), calib_(calib), voxels_(config.voxel_leaf_m, config.min_voxel_frames) {
   std::string why;
   if (!config_.IsValid(&why) || !calib_.IsValid(&why)) throw std::invalid_argument("SubmapBuilder: " + why);
-}
-
-Matrix6d SubmapBuilder::RelativeCov(const OdometryEstimate& odom) const {
-  // Odometry errors accumulate in independent increments, so ξ_k = Ad(T_ok⁻¹)·ξ_o + ξ_ok with
-  // ξ_ok independent of ξ_o, hence Σ_ok = Σ_k − Ad(T_ok⁻¹) Σ_o Ad(T_ok⁻¹)ᵀ (se3.h Between with
-  // the cross-covariance of a random walk). Exact for SimulatedOdometry, an approximation for VIO.
-  const Eigen::Isometry3d T_ok = origin_.T_odom_body.inverse() * odom.T_odom_body;
-  const Matrix6d A = Adjoint(T_ok.inverse());
-  return ProjectToPsd(odom.cov - A * origin_.cov * A.transpose());
 }
 
 void SubmapBuilder::StartSubmap(const OdometryEstimate& odom) {
@@ -101,32 +63,56 @@ void SubmapBuilder::AddKeyframe(const DepthFrame& depth, const Eigen::Isometry3d
   current_->keyframes.push_back(std::move(kf));
 }
 
-SubmapFrameResult SubmapBuilder::AddFrame(const DepthFrame& depth, const OdometryEstimate& odom) {
-  SubmapFrameResult result;
+// Empty when the frame can be added, else why not.
+std::string SubmapBuilder::CheckInput(const DepthFrame& depth, const OdometryEstimate& odom) const {
   std::ostringstream why;
   if (!odom.valid) why << "odometry invalid at t_ns=" << odom.t_ns << ": " << odom.reason;
   else if (!depth.cloud_cam || depth.left.empty() || depth.disparity_px.empty())
     why << "depth frame at t_ns=" << depth.t_ns << " has no image, disparity or cloud";
   else if (depth.t_ns != odom.t_ns) why << "depth t_ns=" << depth.t_ns << " != odometry t_ns=" << odom.t_ns;
   else if (current_ && odom.t_ns <= last_.t_ns) why << "t_ns=" << odom.t_ns << " does not follow " << last_.t_ns;
-  if (!why.str().empty()) {
-    result.reason = why.str();
-    return result;
+  else if (const std::string bad = CovarianceError(odom.cov); !bad.empty())
+    why << "odometry covariance at t_ns=" << odom.t_ns << " is not a covariance: " << bad;
+  return why.str();
+}
+
+// Empty when the submap stays open. `!(σ <= bound)` so that a NaN σ closes it too.
+std::string SubmapBuilder::CloseTrigger(double step_m, const Matrix6d& cov_rel) const {
+  std::ostringstream trigger;
+  const double position_sigma = WorstSigma(cov_rel.bottomRightCorner<3, 3>());
+  const double rotation_sigma = WorstSigma(cov_rel.topLeftCorner<3, 3>());
+  if (current_->path_length_m + step_m > config_.max_path_m)
+    trigger << "path_length " << current_->path_length_m + step_m << " m > " << config_.max_path_m << " m";
+  else if (!(position_sigma <= config_.max_position_sigma_m))
+    trigger << "position_sigma " << position_sigma << " m > " << config_.max_position_sigma_m << " m";
+  else if (!(rotation_sigma <= config_.max_rotation_sigma_rad))
+    trigger << "rotation_sigma " << rotation_sigma << " rad > " << config_.max_rotation_sigma_rad << " rad";
+  return trigger.str();
+}
+
+SubmapFrameResult SubmapBuilder::AddFrame(const DepthFrame& depth, const OdometryEstimate& odom,
+                                          const Odometry& odometry) {
+  SubmapFrameResult result;
+  result.reason = CheckInput(depth, odom);
+  if (!result.reason.empty()) return result;
+  Matrix6d cov_rel = Matrix6d::Zero();  // Σ of T_origin_body, the motion since the submap origin
+  if (current_) {
+    const OdometryMotion motion = odometry.MotionSince(origin_.t_ns);
+    std::string bad = motion.valid ? CovarianceError(motion.T_from_to.cov) : motion.reason;
+    if (motion.valid && bad.empty() && motion.t_to_ns != odom.t_ns)
+      bad = "odometry motion ends at t_ns=" + std::to_string(motion.t_to_ns) + ", not at this frame";
+    if (!bad.empty()) {
+      result.reason = "odometry motion since the submap origin at t_ns=" + std::to_string(origin_.t_ns) + ": " + bad;
+      return result;
+    }
+    cov_rel = motion.T_from_to.cov;
   }
   result.accepted = true;
-  Matrix6d cov_rel = Matrix6d::Zero();
   double step_m = 0.0;
   if (current_) {
     step_m = (odom.T_odom_body.translation() - last_.T_odom_body.translation()).norm();
-    cov_rel = RelativeCov(odom);
-    std::ostringstream trigger;
-    if (current_->path_length_m + step_m > config_.max_path_m)
-      trigger << "path_length " << current_->path_length_m + step_m << " m > " << config_.max_path_m << " m";
-    else if (WorstSigma(cov_rel.bottomRightCorner<3, 3>()) > config_.max_position_sigma_m)
-      trigger << "position_sigma " << WorstSigma(cov_rel.bottomRightCorner<3, 3>()) << " m > " << config_.max_position_sigma_m << " m";
-    else if (WorstSigma(cov_rel.topLeftCorner<3, 3>()) > config_.max_rotation_sigma_rad)
-      trigger << "rotation_sigma " << WorstSigma(cov_rel.topLeftCorner<3, 3>()) << " rad > " << config_.max_rotation_sigma_rad << " rad";
-    if (!trigger.str().empty()) result.finished = Close(trigger.str());
+    const std::string trigger = CloseTrigger(step_m, cov_rel);
+    if (!trigger.empty()) result.finished = Close(trigger);
   }
   if (!current_) {
     StartSubmap(odom);

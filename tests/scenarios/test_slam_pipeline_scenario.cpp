@@ -49,14 +49,45 @@ TEST(ScenarioSlamNone, TrajectoryEqualsOdometry) {
   }
 }
 
-TEST(ScenarioSlamNone, OdometryDriftsFromGroundTruthButStaysWithinItsModel) {
+// The odometry drifts, and the covariances the SLAM core reports for it hold against the exact
+// ground truth: NEES of every odometry edge T_prev_this and every keyframe pose T_submap_kf.
+// Each is one χ²(6) sample: none beyond χ²₆(0.999) = 22.5, and their mean near 6.
+TEST(ScenarioSlamNone, OdometryDriftsFromGroundTruthWithinItsReportedCovariance) {
   const SimulatedRun& run = DemoDriveRun();
   const auto& odometry = run.slam.odometry;
   ASSERT_FALSE(odometry.empty());
-  const Eigen::Isometry3d T_gt = GroundTruthAt(*run.dataset, odometry.back().t_ns);
-  const double error_m = (odometry.back().T_world_body.translation() - T_gt.translation()).norm();
-  EXPECT_GT(error_m, 1e-6) << "simulated odometry must drift with the default model";
-  EXPECT_LT(error_m, 1.0) << "a ~3 m drive with ~1 cm/√m drift cannot be a metre off";
+  const Eigen::Isometry3d T_gt_end = GroundTruthAt(*run.dataset, odometry.back().t_ns);
+  EXPECT_GT((odometry.back().T_world_body.translation() - T_gt_end.translation()).norm(), 1e-6)
+      << "simulated odometry must drift with the default model";
+  const auto& submaps = run.slam.pipeline->submaps();
+  auto world_gt = [&run](const slam::Submap& s) {  // the submap frame is rigid on its origin body
+    return GroundTruthAt(*run.dataset, s.first_t_ns) * s.frames.front().T_submap_body.inverse();
+  };
+  const Eigen::Isometry3d T_body_cam = run.dataset->calibration().T_body_cam;
+  std::vector<double> nees;
+  for (size_t i = 0; i < submaps.size(); ++i) {
+    const slam::Submap& s = *submaps[i];
+    if (i > 0) {
+      const Eigen::Isometry3d T_gt = world_gt(*submaps[i - 1]).inverse() * world_gt(s);
+      const slam::Vector6d xi = slam::Ominus(T_gt, s.T_prev_this.T);
+      nees.push_back(xi.dot(s.T_prev_this.cov.ldlt().solve(xi)));
+    }
+    for (size_t k = 1; k < s.keyframes.size(); ++k) {
+      const slam::Keyframe& kf = s.keyframes[k];
+      const Eigen::Isometry3d T_gt = world_gt(s).inverse() * GroundTruthAt(*run.dataset, kf.t_ns) * T_body_cam;
+      const slam::Vector6d xi = slam::Ominus(T_gt, kf.T_submap_kf);
+      nees.push_back(xi.dot(kf.cov_submap_kf.ldlt().solve(xi)));
+    }
+  }
+  ASSERT_GE(nees.size(), 4u) << "edges and keyframes of the quick drive";
+  double mean = 0.0;
+  for (size_t i = 0; i < nees.size(); ++i) {
+    EXPECT_LT(nees[i], 22.5) << "sample " << i << ": error far outside the reported covariance";
+    mean += nees[i] / nees.size();
+  }
+  RecordProperty("odometry_nees_mean", std::to_string(mean));
+  EXPECT_GT(mean, 1.5) << "covariance far too large for the drift (" << nees.size() << " samples)";
+  EXPECT_LT(mean, 14.0) << "covariance far too small for the drift (" << nees.size() << " samples)";
 }
 
 // Issue 4: SGM depth on a rendered pair: median depth error below 2 % within 4 m; issue 13: and

@@ -6,7 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
+#include <map>
+#include <random>
 
 namespace regolith::slam {
 namespace {
@@ -57,13 +60,109 @@ class SquareLoop : public ::testing::Test {
   PoseGraph graph_;
 };
 
-TEST_F(SquareLoop, OdometryOnlyKeepsOdometryAndFirstNodeFixed) {
-  const OptimizeSummary s = graph_.Optimize();
-  EXPECT_TRUE(s.converged) << s.reason;
-  EXPECT_EQ(graph_.FixedNode(), 0);
-  EXPECT_LT(graph_.Pose(0).translation().norm(), 1e-12);
+// Not at the optimum from the start: every node but the fixed one starts perturbed by ≈ 3° and
+// 0.3 m, and the odometry-only graph must converge back to the odometry.
+TEST_F(SquareLoop, PerturbedInitialGuessConvergesBackToTheOdometry) {
+  PoseGraph perturbed;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (int i = 0; i <= kLoopNode; ++i) {
+    Vector6d xi;
+    for (int k = 0; k < 6; ++k) xi(k) = (k < 3 ? 0.05 : 0.3) * n(rng);
+    perturbed.AddNode(i, NodeKind::kSubmap, i == 0 ? laps_.T_world_odom[0] : Oplus(laps_.T_world_odom[i], xi));
+  }
+  for (int i = 0; i < kLoopNode; ++i)
+    perturbed.AddEdge(i, i + 1, EdgeKind::kOdometry, laps_.T_i_next[i], laps_.odom_cov);
+  const OptimizeSummary s = perturbed.Optimize();
+  ASSERT_TRUE(s.converged) << s.reason;
+  EXPECT_GT(s.initial_cost, 1e3) << "the start must be far from the optimum";
+  EXPECT_EQ(perturbed.FixedNode(), 0);
+  EXPECT_TRUE(perturbed.Pose(0).isApprox(laps_.T_world_odom[0], 1e-15)) << "the gauge node moved";
   for (int i = 0; i <= kLoopNode; ++i)
-    EXPECT_LT((graph_.Pose(i).translation() - laps_.T_world_odom[i].translation()).norm(), 1e-6) << i;
+    EXPECT_LT(Ominus(perturbed.Pose(i), laps_.T_world_odom[i]).norm(), 1e-5) << "node " << i;
+}
+
+// Over 200 seeds of odometry and loop noise (both drawn from the covariances the edges carry):
+//  * before optimizing, the loop's innovation against the graph's prediction has
+//    χ² = νᵀ(Σ_loop + Σ_rel)⁻¹ν ~ χ²(6);
+//  * after, the total cost 2·F ~ χ²(6) (one loop: 6 redundant degrees of freedom);
+//  * the relative poses T_0_k have NEES ~ χ²(6) under the graph's marginal covariance.
+// A wrong odometry or loop covariance, Jacobian or relative covariance moves these means.
+TEST(PoseGraphStatistics, LoopChiSquareAndNeesAfterALoopFollowTheirDistributions) {
+  const int seeds = 200;
+  double chi2_pre = 0.0, chi2_post = 0.0;
+  std::map<int, double> nees;
+  PoseGraphConfig config;
+  config.cauchy_scale = 1e3;  // quadratic for these residuals: the statistics of least squares
+  for (int seed = 0; seed < seeds; ++seed) {
+    const testing::SquareLaps laps = MakeSquareLaps(kLoopNode + 1, kPerSide, kSide, kYawSigma, 1000 + seed);
+    PoseGraph graph(config);
+    FillGraph(laps, &graph);
+    const Eigen::Isometry3d z = testing::NoisyLoop(laps, kLoopNode, 0, 5000 + seed);
+    const RelativeCovariances prior = graph.ComputeRelativeCovariances(kLoopNode, {0});
+    ASSERT_TRUE(prior.ok) << prior.reason;
+    const Vector6d nu = Ominus(z, prior.T_ref_node.at(0).T);
+    chi2_pre += nu.dot((prior.T_ref_node.at(0).cov + testing::LoopCovariance()).ldlt().solve(nu)) / seeds;
+    graph.AddEdge(kLoopNode, 0, EdgeKind::kLoopSubmap, z, testing::LoopCovariance());
+    const OptimizeSummary s = graph.Optimize();
+    ASSERT_TRUE(s.converged) << s.reason;
+    chi2_post += 2.0 * s.final_cost / seeds;
+    const std::vector<int64_t> ids = {10, 20, 30, kLoopNode};
+    const RelativeCovariances rel = graph.ComputeRelativeCovariances(0, ids);
+    ASSERT_TRUE(rel.ok) << rel.reason;
+    for (int64_t k : ids) {
+      const Vector6d xi = Ominus(laps.T_world_gt[0].inverse() * laps.T_world_gt[k], rel.T_ref_node.at(k).T);
+      nees[k] += xi.dot(rel.T_ref_node.at(k).cov.ldlt().solve(xi)) / seeds;
+    }
+  }
+  // E = 6, sd of the mean of 200 χ²(6) = 0.24.
+  RecordProperty("loop_chi2_before", std::to_string(chi2_pre));
+  RecordProperty("loop_chi2_after", std::to_string(chi2_post));
+  EXPECT_NEAR(chi2_pre, 6.0, 0.9) << "innovation χ² of the loop";
+  EXPECT_NEAR(chi2_post, 6.0, 0.9) << "total χ² after the loop";
+  for (const auto& [k, v] : nees) {
+    RecordProperty("nees_after_loop_node_" + std::to_string(k), std::to_string(v));
+    EXPECT_NEAR(v, 6.0, 0.9) << "NEES of T_0_" << k << " after the loop";
+  }
+}
+
+// Relative covariances without ceres::Covariance: exact chain composition where no loop lies
+// in between, and the local marginal across loops, both against the full marginal.
+TEST(PoseGraphRelativeCovariances, ChainCompositionIsExactAndTheLocalMarginalIsCloseAndConservative) {
+  const int lap = 4 * kPerSide;
+  const testing::SquareLaps laps = MakeSquareLaps(3 * lap + 15, kPerSide, kSide, kYawSigma, 31);
+  PoseGraph graph;
+  FillGraph(laps, &graph);
+  for (int i = lap; i <= 2 * lap; i += 10)  // loops of the second lap to the first
+    graph.AddEdge(i, i % lap, EdgeKind::kLoopSubmap, testing::NoisyLoop(laps, i, i % lap, i), testing::LoopCovariance());
+  ASSERT_TRUE(graph.Optimize().converged);
+  const int64_t ref = 3 * lap + 14;  // a third lap with no loop yet
+  const std::vector<int64_t> after = {2 * lap, 2 * lap + 5, 3 * lap, 3 * lap + 12};
+  const RelativeCovariances fast = graph.ComputeRelativeCovariances(ref, after);
+  const RelativeCovariances full = graph.ComputeRelativeCovariancesCeres(ref, after);
+  ASSERT_TRUE(fast.ok && full.ok) << fast.reason << full.reason;
+  EXPECT_EQ(fast.method, "chain");
+  for (int64_t id : after) {
+    const Matrix6d& a = fast.T_ref_node.at(id).cov;
+    const Matrix6d& b = full.T_ref_node.at(id).cov;
+    EXPECT_LT((a - b).norm(), 1e-6 * b.norm()) << "node " << id << "\nchain\n" << a << "\nceres\n" << b;
+    EXPECT_TRUE(fast.T_ref_node.at(id).T.isApprox(full.T_ref_node.at(id).T, 1e-12));
+  }
+  const std::vector<int64_t> across = {1, 15, lap + 3, 2 * lap - 2};  // loops lie in between
+  const RelativeCovariances local = graph.ComputeRelativeCovariances(ref, across);
+  const RelativeCovariances exact = graph.ComputeRelativeCovariancesCeres(ref, across);
+  ASSERT_TRUE(local.ok && exact.ok) << local.reason << exact.reason;
+  EXPECT_EQ(local.method, "local");
+  for (int64_t id : across) {
+    const Matrix6d& a = local.T_ref_node.at(id).cov;
+    const Matrix6d& b = exact.T_ref_node.at(id).cov;
+    const Matrix6d Linv = b.llt().matrixL().solve(Matrix6d::Identity());
+    const Eigen::SelfAdjointEigenSolver<Matrix6d> es(Linv * a * Linv.transpose());  // eigenvalues of Σ_b⁻¹Σ_a
+    RecordProperty("local_marginal_eigen_ratio_node_" + std::to_string(id),
+                   std::to_string(es.eigenvalues().minCoeff()) + " .. " + std::to_string(es.eigenvalues().maxCoeff()));
+    EXPECT_GT(es.eigenvalues().minCoeff(), 0.97) << "node " << id << ": the local marginal under-estimates";
+    EXPECT_LT(es.eigenvalues().maxCoeff(), 1.10) << "node " << id << ": the local marginal is far too large";
+  }
 }
 
 TEST_F(SquareLoop, OneCorrectLoopRemovesNinetyPercentOfEndError) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <Eigen/Cholesky>
 #include <random>
 
@@ -155,6 +157,24 @@ TEST(Se3, InverseCovarianceMatchesMonteCarlo) {
   EXPECT_LT(MaxWhitenedDeviation(b_a.cov, mc), kMcTol) << "analytic\n"
                                                         << b_a.cov << "\nmc\n" << mc;
   EXPECT_TRUE(IsCovariance(b_a.cov));
+}
+
+TEST(Covariance, ErrorsNameNonFiniteAndIndefiniteMatricesAndWorstSigmaPropagatesNaN) {
+  Matrix6d cov = Matrix6d::Identity() * 1e-4;
+  EXPECT_EQ(CovarianceError(cov), "");
+  cov(3, 3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(CovarianceError(cov).find("non-finite entry (3, 3)"), std::string::npos) << CovarianceError(cov);
+  cov = Matrix6d::Identity() * 1e-4;
+  cov(4, 4) = -1e-5;  // indefinite: a clamp would hide it
+  EXPECT_NE(CovarianceError(cov).find("indefinite"), std::string::npos) << CovarianceError(cov);
+  cov(4, 4) = 1e-4;
+  cov(0, 5) = 1e-3;  // asymmetric
+  EXPECT_NE(CovarianceError(cov).find("not symmetric"), std::string::npos) << CovarianceError(cov);
+  Matrix3d block = Matrix3d::Identity() * 0.04;
+  EXPECT_NEAR(WorstSigma(block), 0.2, 1e-12);
+  block(1, 1) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(WorstSigma(block))) << "a NaN block must not look like σ = 0";
+  EXPECT_FALSE(WorstSigma(block) <= 0.25) << "so that `!(σ <= bound)` fires";
 }
 
 TEST(StereoCalibration, IsValidNamesTheBadField) {

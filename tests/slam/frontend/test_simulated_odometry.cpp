@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "slam/frontend/simulated_odometry.h"
@@ -96,6 +98,92 @@ TEST(SimulatedOdometry, DriftStatisticsMatchTheReportedCovariance) {
       EXPECT_NEAR(ratio, 1.0, 0.25) << "frame " << checkpoints[c] << ", tangent component " << i;
     }
   }
+}
+
+// MotionSince: NEES of the relative motion between two frames against the Σ it reports, for
+// short and long spans and spans that start after the tilt error has reached its stationary σ.
+TEST(SimulatedOdometry, MotionSinceStatisticsMatchItsCovariance) {
+  SimulatedOdometryConfig config;
+  config.sigma_yaw_rad_sqrt_m = 0.01;
+  config.sigma_roll_pitch_rad_sqrt_m = 0.004;  // tilt saturates at 0.3° within ≈ 2 m
+  const auto path = GroundTruthPath(301);
+  const int seeds = 400;
+  const std::vector<std::pair<int, int>> spans = {{0, 60}, {100, 130}, {150, 300}, {200, 300}};
+  std::vector<double> nees(spans.size(), 0.0);
+  for (int seed = 0; seed < seeds; ++seed) {
+    config.seed = static_cast<uint64_t>(seed);
+    SimulatedOdometry odometry(config);
+    std::vector<OdometryEstimate> e;
+    for (int k = 0; k < static_cast<int>(path.size()); ++k) {
+      e.push_back(odometry.Update(k * kFrameNs, path[k]));
+      for (size_t c = 0; c < spans.size(); ++c) {
+        if (spans[c].second != k) continue;
+        const int i = spans[c].first;
+        const OdometryMotion m = odometry.MotionSince(i * kFrameNs);
+        ASSERT_TRUE(m.valid) << m.reason;
+        ASSERT_EQ(m.t_to_ns, k * kFrameNs);
+        ASSERT_TRUE(m.T_from_to.T.isApprox(e[i].T_odom_body.inverse() * e[k].T_odom_body, 1e-12));
+        const Vector6d zeta = Ominus(path[i].inverse() * path[k], m.T_from_to.T);
+        nees[c] += zeta.dot(m.T_from_to.cov.ldlt().solve(zeta)) / seeds;
+      }
+    }
+  }
+  for (size_t c = 0; c < spans.size(); ++c) {  // E = 6, sd of the mean 0.17
+    const std::string span = std::to_string(spans[c].first) + "→" + std::to_string(spans[c].second);
+    RecordProperty("nees_motion_" + span, std::to_string(nees[c]));
+    EXPECT_GT(nees[c], 5.4) << "frames " << span << ": covariance too large, NEES " << nees[c];
+    EXPECT_LT(nees[c], 6.6) << "frames " << span << ": covariance too small, NEES " << nees[c];
+  }
+}
+
+TEST(SimulatedOdometry, MotionSinceAnUnknownTimeIsInvalidWithItsReason) {
+  SimulatedOdometry odometry(SimulatedOdometryConfig{});
+  const auto path = GroundTruthPath(3);
+  for (int k = 0; k < 3; ++k) odometry.Update(k * kFrameNs, path[k]);
+  const OdometryMotion m = odometry.MotionSince(kFrameNs / 2);
+  EXPECT_FALSE(m.valid);
+  EXPECT_NE(m.reason.find("no frame at t_ns=50000000"), std::string::npos) << m.reason;
+  const OdometryMotion self = odometry.MotionSince(2 * kFrameNs);
+  ASSERT_TRUE(self.valid) << self.reason;
+  EXPECT_LT(self.T_from_to.cov.norm(), 1e-12 * odometry.Update(3 * kFrameNs, path[2]).cov.norm())
+      << "no motion since the latest frame";
+}
+
+// Roll and pitch errors are Ornstein–Uhlenbeck (bounded by gravity), yaw a random walk: over
+// 250 seeds the world-frame tilt variance is the stationary σ² at 75 m and at 150 m, while the
+// yaw variance doubles; the reported covariance says the same.
+TEST(SimulatedOdometry, RollAndPitchStayBoundedWhileYawDriftsAsARandomWalk) {
+  SimulatedOdometryConfig config;
+  config.sigma_roll_pitch_rad_sqrt_m = 0.002;  // an unbounded walk would reach 1.4° at 150 m
+  const double sigma_s = config.roll_pitch_stationary_sigma_rad;
+  const auto path = GroundTruthPath(1501);  // 150 m
+  const int seeds = 250;
+  Eigen::Vector3d var100 = Eigen::Vector3d::Zero(), var200 = Eigen::Vector3d::Zero();
+  Matrix6d cov100, cov200;
+  for (int seed = 0; seed < seeds; ++seed) {
+    config.seed = static_cast<uint64_t>(seed);
+    SimulatedOdometry odometry(config);
+    for (int k = 0; k < static_cast<int>(path.size()); ++k) {
+      const OdometryEstimate e = odometry.Update(k * kFrameNs, path[k]);
+      if (k != 750 && k != 1500) continue;
+      const Eigen::Vector3d dtheta = LogSO3(path[k].linear() * e.T_odom_body.linear().transpose());  // world
+      (k == 750 ? var100 : var200) += dtheta.cwiseAbs2() / seeds;
+      (k == 750 ? cov100 : cov200) = e.cov;
+    }
+  }
+  for (int axis = 0; axis < 2; ++axis) {  // sd of a variance estimate from 250 samples ≈ 9 %
+    EXPECT_NEAR(var100[axis] / (sigma_s * sigma_s), 1.0, 0.3) << "tilt axis " << axis << " at 75 m";
+    EXPECT_NEAR(var200[axis] / (sigma_s * sigma_s), 1.0, 0.3) << "tilt axis " << axis << " at 150 m";
+  }
+  EXPECT_NEAR(var200[2] / var100[2], 2.0, 0.5) << "yaw is a random walk in distance";
+  const Matrix3d R100 = path[750].linear(), R200 = path[1500].linear();  // body → world tilt
+  const Matrix3d tilt100 = R100 * cov100.topLeftCorner<3, 3>() * R100.transpose();
+  const Matrix3d tilt200 = R200 * cov200.topLeftCorner<3, 3>() * R200.transpose();
+  for (int axis = 0; axis < 2; ++axis) {
+    EXPECT_NEAR(tilt100(axis, axis) / (sigma_s * sigma_s), 1.0, 0.1) << "reported tilt variance, axis " << axis;
+    EXPECT_NEAR(tilt200(axis, axis) / (sigma_s * sigma_s), 1.0, 0.1) << "reported tilt variance, axis " << axis;
+  }
+  EXPECT_NEAR(tilt200(2, 2) / tilt100(2, 2), 2.0, 0.1) << "reported yaw variance grows linearly";
 }
 
 TEST(SimulatedOdometry, ProcessFrameInterpolatesFedGroundTruth) {

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <random>
 #include <set>
 #include <utility>
 
@@ -115,6 +117,110 @@ TEST(CandidateQueue, RotationUncertaintyInflatesByTheLeverArm) {
   ASSERT_EQ(scored.size(), 1u);
   const double R = Footprint(0, kIdentity).radius_m;
   EXPECT_NEAR(scored[0].radius_m, queue.config().match_radius_m + 2.0 * 0.1 * R, 1e-6);
+}
+
+std::vector<Eigen::Vector3f> Patch(double x0, double x1, double y0, double y1) {
+  std::vector<Eigen::Vector3f> pts;
+  for (double x = x0; x <= x1; x += 0.05)
+    for (double y = y0; y <= y1; y += 0.05) pts.emplace_back(x, y, -1.0f);
+  return pts;
+}
+
+// Monte-Carlo coverage on two unequal submaps (a 10 m match strip, a 2 m query patch) with the
+// yaw–lateral cross-covariance odometry produces (ρ_y = 10 m·φ_z): for the farthest match cell
+// the displacement along its worst direction stays within the inflation k·σ in at least
+// P(|N(0,1)| ≤ k) of the samples, and its norm, for every cell, in at least P(χ²₃ ≤ k²).
+// σ² = λρ + R²λφ covers only 84 % here (under by √2), and the query's radius 2.2 m only 78 %.
+TEST(CandidateQueue, InflationCoversTheSampledDisplacementOfTheFarthestCell) {
+  CandidateConfig config;
+  config.max_inflation_m = 10.0;  // no cap in this test
+  CandidateQueue queue(config);
+  const SubmapFootprint match = MakeFootprint(0, kIdentity, Patch(0.0, 10.0, -1.0, 1.0), kCell);
+  Eigen::Isometry3d T_world_query = Eigen::Isometry3d::Identity();
+  T_world_query.translation() = Eigen::Vector3d(8.0, 0.5, 0.0);
+  T_world_query.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const SubmapFootprint query = MakeFootprint(5, T_world_query, Patch(0.0, 2.0, -0.5, 0.5), kCell);
+  ASSERT_GT(match.radius_m, 3.0 * query.radius_m);
+  Matrix6d cov = Matrix6d::Zero();  // ξ = [φ; ρ] of T_query_match, yaw and lateral correlated
+  Eigen::Matrix<double, 6, 6> L = Eigen::Matrix<double, 6, 6>::Zero();
+  L(2, 2) = 0.02;       // φ_z
+  L(4, 2) = 10.0 * 0.02;  // ρ_y = 10 m · φ_z
+  for (int i : {0, 1}) L(i, i) = 0.001;
+  for (int i : {3, 4, 5}) L(i, i) = 0.01;
+  cov = L * L.transpose();
+  queue.AddSubmap(match, {});
+  const std::vector<Candidate> scored = queue.AddSubmap(query, {{0, cov}});
+  ASSERT_EQ(scored.size(), 1u);
+  const double inflation = scored[0].radius_m - config.match_radius_m;
+  EXPECT_NEAR(inflation, config.sigma_scale * CellDisplacementSigma(cov, match.radius_m), 1e-9);
+  const Eigen::Isometry3d T = scored[0].T_query_match.T;
+  std::vector<Eigen::Vector3d> cells;  // the farthest first, then every 7th
+  size_t far = 0;
+  for (size_t i = 0; i < match.cells_submap.size(); ++i)
+    if (match.cells_submap[i].norm() > match.cells_submap[far].norm()) far = i;
+  cells.push_back(match.cells_submap[far].cast<double>());
+  for (size_t i = 0; i < match.cells_submap.size(); i += 7) cells.push_back(match.cells_submap[i].cast<double>());
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const int samples = 20000;
+  std::vector<Eigen::Vector3d> far_delta;
+  std::vector<int> norm_inside(cells.size(), 0);
+  for (int s = 0; s < samples; ++s) {
+    Vector6d z;
+    for (int i = 0; i < 6; ++i) z[i] = n01(rng);
+    const Eigen::Isometry3d T_true = T * ExpSE3(L * z);
+    for (size_t c = 0; c < cells.size(); ++c) {
+      const Eigen::Vector3d delta = T_true * cells[c] - T * cells[c];
+      norm_inside[c] += delta.norm() <= inflation;
+      if (c == 0) far_delta.push_back(delta);
+    }
+  }
+  Matrix3d scatter = Matrix3d::Zero();
+  for (const auto& d : far_delta) scatter += d * d.transpose();
+  const Eigen::Vector3d u = Eigen::SelfAdjointEigenSolver<Matrix3d>(scatter).eigenvectors().col(2);
+  int along_inside = 0;
+  for (const auto& d : far_delta) along_inside += std::abs(u.dot(d)) <= inflation;
+  const double along = double(along_inside) / samples;  // sd of the fraction 0.0015
+  RecordProperty("coverage_worst_direction_farthest_cell", std::to_string(along));
+  EXPECT_GE(along, 0.954 - 0.005) << "inflation " << inflation << " m, farthest cell " << cells[0].transpose();
+  for (size_t c = 0; c < cells.size(); ++c)
+    EXPECT_GE(double(norm_inside[c]) / samples, 0.739 - 0.01) << "cell " << cells[c].transpose();
+}
+
+// Every submap's grid is built once in its own frame and reused at every inflation: the score
+// equals the brute-force overlap for radii on several bucket levels.
+TEST(CandidateQueue, ScoreEqualsBruteForceOverlapAtEveryInflation) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<float> u(-4.0f, 4.0f);
+  std::vector<Eigen::Vector3f> pa, pb;
+  for (int i = 0; i < 400; ++i) pa.emplace_back(u(rng), u(rng), 0.3f * u(rng));
+  for (int i = 0; i < 300; ++i) pb.emplace_back(u(rng), u(rng), 0.3f * u(rng));
+  Eigen::Isometry3d T_world_b = Eigen::Isometry3d::Identity();
+  T_world_b.translation() = Eigen::Vector3d(1.5, -0.7, 0.1);
+  T_world_b.linear() = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  auto brute = [](const std::vector<Eigen::Vector3f>& a, const std::vector<Eigen::Vector3f>& b,
+                  const Eigen::Isometry3d& T_a_b, double r) {
+    int hits = 0;
+    for (const auto& p : a) {
+      bool hit = false;
+      for (const auto& q : b) hit = hit || ((T_a_b.cast<float>() * q) - p).norm() <= r;
+      hits += hit;
+    }
+    return double(hits) / a.size();
+  };
+  CandidateQueue queue;
+  const SubmapFootprint a = MakeFootprint(0, kIdentity, pa, 0.1);
+  queue.AddSubmap(a, {});
+  for (int k = 0; k < 6; ++k) {
+    const double sigma = 0.05 + 0.23 * k;  // radius 0.4 … 2.75 m: bucket levels 0 … 4
+    const SubmapFootprint b = MakeFootprint(2 + 2 * k, T_world_b, pb, 0.1);
+    const std::vector<Candidate> scored = queue.AddSubmap(b, {{0, TranslationCovariance(sigma)}});
+    const Candidate& c = scored.front();
+    ASSERT_EQ(c.match_id, 0);
+    const double expected = std::max(brute(b.cells_submap, a.cells_submap, c.T_query_match.T, c.radius_m),
+                                     brute(a.cells_submap, b.cells_submap, c.T_query_match.T.inverse(), c.radius_m));
+    EXPECT_DOUBLE_EQ(c.score, expected) << "radius " << c.radius_m;
+  }
 }
 
 TEST(CandidateQueue, PossibleMatchesAreNearbyOlderNonAdjacentSubmaps) {

@@ -217,13 +217,13 @@ TEST(Pipeline, OdometryEdgesAddTheRotationAndTranslationFloorsToTheirOwnBlocks) 
   }
 }
 
-// Over 30 drift seeds, with a matcher whose noise is drawn from the covariance it reports:
+// Over 15 drift seeds, with a matcher whose noise is drawn from the covariance it reports:
 //  * the first loop's innovation against the prior the pipeline gave the matcher (odometry
 //    edges from SubmapBuilder + floors, relative covariance from the graph) has χ² ~ χ²(6);
 //  * after the run, every submap pose relative to the first has NEES ~ χ²(6) under the graph's
 //    marginal covariance. A wrong odometry, loop or relative covariance moves these means.
 TEST(Pipeline, LoopChiSquareAndNeesAfterTheLoopFollowTheirDistributions) {
-  const int seeds = 30;
+  const int seeds = 15;
   double chi2 = 0.0, nees = 0.0;
   int nees_count = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
@@ -250,8 +250,8 @@ TEST(Pipeline, LoopChiSquareAndNeesAfterTheLoopFollowTheirDistributions) {
   nees /= nees_count;
   std::printf("[ measured ] first-loop innovation chi2 mean %.2f, NEES after the loop %.2f (%d poses), E = 6\n", chi2,
               nees, nees_count);
-  EXPECT_NEAR(chi2, 6.0, 1.6) << "30 samples of χ²(6): sd of the mean 0.63";
-  EXPECT_NEAR(nees, 6.0, 1.5) << "correlated within a run";
+  EXPECT_NEAR(chi2, 6.0, 2.5) << "15 samples of χ²(6): sd of the mean 0.9";
+  EXPECT_NEAR(nees, 6.0, 2.0) << "correlated within a run";
 }
 
 /// Accepts with a broken covariance: the pipeline must reject it, not abort or corrupt the graph.

@@ -13,6 +13,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -107,6 +109,70 @@ void BM_RelativeCovariancesTenNearby(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(f->graph->ComputeRelativeCovariances(n - 1, ids).ok);
 }
 
+// What the pipeline asks for when one submap closes (BackEnd::QueueCandidates): the relative
+// covariances of the newest submap to the older ones within reach (CandidateQueue::PossibleMatches),
+// on a lawn-mower survey (rows of 10 submaps 7 m apart, rows 8 m apart, alternating direction)
+// with a few loops: at 1/4, 1/2 and 3/4 of the run and one between the two previous rows, so
+// that some candidates lie across a loop (local marginal) and some only behind the chain.
+struct SurveyFixture {
+  testing::SquareLaps drive;
+  std::unique_ptr<PoseGraph> graph;
+  std::vector<int64_t> ids;
+  double max_relative_error = 0.0;  ///< ‖Σ − Σ_ceres‖/‖Σ_ceres‖ over the ids
+};
+
+Eigen::Isometry3d SurveyPose(int i) {
+  const int row = i / 10, col = i % 10;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(row % 2 == 0 ? 7.0 * col : 63.0 - 7.0 * col, 8.0 * row, 0.0);
+  if (row % 2 == 1) T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return T;
+}
+
+int SameSpotPreviousRow(int i) { return (i / 10 - 1) * 10 + 9 - i % 10; }
+
+std::unique_ptr<SurveyFixture> MakeSurvey(int n) {
+  auto f = std::make_unique<SurveyFixture>();
+  std::vector<Eigen::Isometry3d> gt;
+  for (int i = 0; i < n; ++i) gt.push_back(SurveyPose(i));
+  f->drive = testing::MakeDrive(std::move(gt), kYawSigma, /*seed=*/78);
+  f->graph = std::make_unique<PoseGraph>();
+  testing::FillGraph(f->drive, f->graph.get());
+  for (int from : {n / 4, n / 2, 3 * n / 4, n - 13}) {
+    const int to = SameSpotPreviousRow(from);
+    f->graph->AddEdge(from, to, EdgeKind::kLoopSubmap, TrueRelative(f->drive, from, to), testing::LoopCovariance());
+  }
+  f->graph->Optimize();
+  const double reach = 15.0;  // 2 × submap radius + r₀ + r_max [m]
+  for (int i = 0; i + 2 < n; ++i)
+    if ((SurveyPose(i).translation() - SurveyPose(n - 1).translation()).norm() <= reach) f->ids.push_back(i);
+  const RelativeCovariances fast = f->graph->ComputeRelativeCovariances(n - 1, f->ids);
+  const RelativeCovariances full = f->graph->ComputeRelativeCovariancesCeres(n - 1, f->ids);
+  for (int64_t id : f->ids) {
+    const Matrix6d& b = full.T_ref_node.at(id).cov;
+    f->max_relative_error = std::max(f->max_relative_error, (fast.T_ref_node.at(id).cov - b).norm() / b.norm());
+  }
+  return f;
+}
+
+void BM_CandidateCovariances(benchmark::State& state) {
+  auto f = MakeSurvey(state.range(0));
+  const int64_t ref = state.range(0) - 1;
+  for (auto _ : state) benchmark::DoNotOptimize(f->graph->ComputeRelativeCovariances(ref, f->ids).ok);
+  state.counters["ids"] = static_cast<double>(f->ids.size());
+  state.counters["max_rel_err_vs_ceres"] = f->max_relative_error;
+}
+
+// The same queries through ceres::Covariance over the whole graph: the O(graph) baseline.
+void BM_CandidateCovariancesCeres(benchmark::State& state) {
+  auto f = MakeSurvey(state.range(0));
+  const int64_t ref = state.range(0) - 1;
+  for (auto _ : state) benchmark::DoNotOptimize(f->graph->ComputeRelativeCovariancesCeres(ref, f->ids).ok);
+  state.counters["ids"] = static_cast<double>(f->ids.size());
+}
+
+BENCHMARK(BM_CandidateCovariances)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_CandidateCovariancesCeres)->Arg(100)->Arg(1000)->Arg(5000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK(BM_ResidualPass)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK(BM_UpdateAfterLoop)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK(BM_FirstLoopClosure)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(5)->MeasureProcessCPUTime();
@@ -134,6 +200,15 @@ class RatioReporter : public benchmark::ConsoleReporter {
         const double t = Get(name);
         if (t > 0 && base > 0) std::printf("  %-40s %9.3f ms = %8.1f x residual pass (%.3f ms)\n", name.c_str(), t, t / base, base);
       }
+    }
+    const double c100 = Get("BM_CandidateCovariances/100");
+    for (const char* n : {"100", "1000", "5000"}) {
+      const double fast = Get(std::string("BM_CandidateCovariances/") + n);
+      const double full = Get(std::string("BM_CandidateCovariancesCeres/") + n);
+      if (fast > 0 && c100 > 0)
+        std::printf("  candidate covariances per closed submap at %5s submaps: %8.4f ms = %5.2f x at 100, "
+                    "ceres::Covariance %9.3f ms (%.0f x)\n",
+                    n, fast, fast / c100, full, full > 0 ? full / fast : 0.0);
     }
     const double u100 = Get("BM_UpdateAfterLoop/100"), u1000 = Get("BM_UpdateAfterLoop/1000");
     const double c1000 = Get("BM_UpdateAfterLoop/1000", cpu_ms_);
