@@ -26,12 +26,13 @@ namespace terrain = regolith::terrain;
 constexpr double kDeg = M_PI / 180.0;
 
 struct RealismArgs {
-  std::vector<std::string> presets = {"etna", "lunar", "mars"};
+  std::vector<std::string> presets = {"lab", "etna", "lunar", "mars"};
   std::vector<double> elevations_deg = {20, 40, 60};
   uint64_t seed = 42;
   double size_m = 40.0;
   std::string brdf = "hapke";
   bool flat_shading = false;
+  bool ideal_optics = false;  ///< no PSF, no vignetting: the sensor before issue 14
 };
 
 struct Figures {
@@ -88,6 +89,10 @@ int Run(const RealismArgs& a) {
     config.brdf = sim::ParseBrdf(a.brdf);
     config.seed = a.seed;
     config.smooth_shading = !a.flat_shading;
+    if (a.ideal_optics) {
+      config.sensor.mtf50_cycles_px = 0.0;
+      config.sensor.vignetting = 0.0;
+    }
     const sim::StereoRigConfig rig;
     const sim::StereoRenderer renderer(t, rig, config);
     for (double el : a.elevations_deg) {
@@ -122,6 +127,7 @@ const regolith::tools::BenchRegistrar kRealism{
       sub.add_option("--size", a->size_m, "terrain side [m]")->capture_default_str();
       sub.add_option("--brdf", a->brdf, "lambert | oren_nayar | lommel_seeliger | hapke")->capture_default_str();
       sub.add_flag("--flat-shading", a->flat_shading, "facet normals, no micro-relief, full albedo detail (the look before issue 12)");
+      sub.add_flag("--ideal-optics", a->ideal_optics, "no lens PSF, no vignetting (the sensor before issue 14)");
       return [a] { return Run(*a); };
     }};
 
