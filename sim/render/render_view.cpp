@@ -86,10 +86,11 @@ SurfacePoint Surface(const ViewShading& sh, const RayPacket16& rays, const HitPa
     return s;
   }
   s.macro = s.n = Eigen::Vector3f(hits.sx[i], hits.sy[i], hits.sz[i]);
-  // Sample spacing on the surface: the pixel (over the supersampling) at this range, stretched
-  // by the view's foreshortening (geometric mean of the two footprint axes).
+  // Sample spacing: the pixel's footprint (over the supersampling) across the ray at this range.
+  // Not stretched by foreshortening: that would also blur detail across the view, which stereo
+  // matching needs, to remove what aliases only along it.
   const float cos_e = s.macro.dot(s.v);
-  const float footprint = hits.t[i] * footprint_per_depth / d_norm / std::sqrt(std::max(cos_e, 0.05f));
+  const float footprint = hits.t[i] * footprint_per_depth / d_norm;
   s.albedo = AlbedoAt(*sh.terrain, hits.semantic[i], hits.rock[i], s.p, footprint);
   if (hits.semantic[i] != static_cast<uint8_t>(terrain::SurfaceId::kGround) || sh.terrain->micro_relief.octaves() == 0)
     return s;

@@ -16,7 +16,7 @@ namespace {
 constexpr uint8_t kGround = static_cast<uint8_t>(terrain::SurfaceId::kGround);
 constexpr uint8_t kRock = static_cast<uint8_t>(terrain::SurfaceId::kRock);
 // Measured on the lunar low-sun view with facet shading (before issue 12) and after:
-// grid 2 vs 4 cm 0.150 -> 0.034, far-ground left/right 0.41 -> 0.009 (mean |dL| / mean L).
+// grid 2 vs 4 cm 0.150 -> 0.043, far-ground left/right 0.41 -> 0.011 (mean |dL| / mean L).
 constexpr double kGridBound = 0.06;
 constexpr double kFarBound = 0.1;
 
