@@ -1,3 +1,4 @@
 regolith_module(regolith_slam_loop DEPS regolith_slam_submap regolith_slam_backend)
 add_subdirectory(match3d)
 add_subdirectory(bow)
+add_subdirectory(matchkf)

@@ -96,6 +96,7 @@ void ExtractKeyframeFeatures(const cv::Mat& left, const cv::Mat& disparity_px,
     if (p.z() >= config.min_depth_m && p.z() <= config.max_depth_m) kf->p_cam[i] = p;
   }
   kf->image_scale = config.image_scale;
+  kf->K = calib.K;
   if (config.image_scale < 1.0)
     cv::resize(left, kf->image, cv::Size(), config.image_scale, config.image_scale, cv::INTER_AREA);
   else

@@ -38,6 +38,8 @@ struct Keyframe {
   Matrix6d cov_submap_kf = Matrix6d::Zero();
   cv::Mat image;                  ///< CV_8UC1 left image, scaled by image_scale
   double image_scale = 1.0;       ///< image pixel = full-resolution pixel · image_scale
+  /// Rectified left intrinsics the keypoints and p_cam refer to [px] (loop matching reprojects with it).
+  Eigen::Matrix3d K = Eigen::Matrix3d::Identity();
   std::vector<cv::KeyPoint> keypoints;  ///< full-resolution pixel coordinates
   cv::Mat descriptors;            ///< CV_8U, one 256-bit (32-byte) ORB row per keypoint
   std::vector<std::optional<Eigen::Vector3d>> p_cam;  ///< 3D point per keypoint [m], if depth

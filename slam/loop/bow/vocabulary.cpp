@@ -49,6 +49,8 @@ Vocabulary::Vocabulary(int k, int levels, Weighting weighting, Scoring scoring, 
   children_.resize(n - 1);
   std::vector<uint32_t> fill(child_begin_.begin(), child_begin_.end() - 1);
   for (size_t i = 1; i < n; ++i) children_[fill[nodes_[i].parent]++] = static_cast<uint32_t>(i);
+  child_descriptors_.resize(n - 1);
+  for (size_t c = 0; c < children_.size(); ++c) child_descriptors_[c] = nodes_[children_[c]].descriptor;
   node_word_.assign(n, -1);
   for (size_t i = 0; i < n; ++i) {
     const bool childless = count[i] == 0;
@@ -65,16 +67,16 @@ uint32_t Vocabulary::WordOf(const Descriptor& d, int level, uint32_t* node_at_le
   uint32_t node = 0;
   if (node_at_level) *node_at_level = 0;
   while (node_word_[node] < 0) {
-    uint32_t best = children_[child_begin_[node]];
-    int best_distance = Hamming(d, nodes_[best].descriptor);
-    for (uint32_t c = child_begin_[node] + 1; c < child_begin_[node + 1]; ++c) {
-      const int distance = Hamming(d, nodes_[children_[c]].descriptor);
+    uint32_t best = child_begin_[node];
+    int best_distance = Hamming(d, child_descriptors_[best]);
+    for (uint32_t c = best + 1; c < child_begin_[node + 1]; ++c) {
+      const int distance = Hamming(d, child_descriptors_[c]);
       if (distance < best_distance) {
         best_distance = distance;
-        best = children_[c];
+        best = c;
       }
     }
-    node = best;
+    node = children_[best];
     if (node_at_level && level_[node] <= level) *node_at_level = node;
   }
   return static_cast<uint32_t>(node_word_[node]);

@@ -60,6 +60,7 @@ class Vocabulary {
   std::vector<VocabularyNode> nodes_;
   std::vector<uint32_t> child_begin_;  ///< CSR: children of node n are children_[begin[n], begin[n+1])
   std::vector<uint32_t> children_;
+  std::vector<Descriptor> child_descriptors_;  ///< parallel to children_: siblings contiguous in memory
   std::vector<int32_t> node_word_;     ///< word id of a leaf, −1 for inner nodes
   std::vector<uint32_t> word_node_;    ///< node of each word, in node order (DBoW2's word ids)
   std::vector<uint8_t> level_;

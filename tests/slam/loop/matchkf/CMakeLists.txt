@@ -1,0 +1,1 @@
+regolith_test(test_slam_matchkf LABEL unit DEPS regolith_slam_matchkf)

@@ -1,0 +1,117 @@
+// Issue 8, the keyframe matcher end to end on rendered keyframes: the induced submap transform,
+// the roll/pitch check, the BoW cache computed once and shared, per-instance thresholds.
+#include <gtest/gtest.h>
+
+#include "slam/loop/bow/vocabulary_io.h"
+#include "slam/loop/matchkf/matchkf.h"
+#include "tests/slam/loop/matchkf/keyframe_scene.h"
+
+namespace regolith::slam {
+namespace {
+
+using testing::BodyPose;
+
+struct TwoSubmaps {
+  Submap older, newer;
+  Eigen::Isometry3d T_newer_older_true;
+};
+
+// The older submap drives along x over texture 5; the newer one starts with a keyframe of an
+// unrelated place (random descriptors), then drives 5–10 cm beside the older keyframes.
+TwoSubmaps MakeSubmaps(double newer_roll_rad) {
+  const StereoCalibration calib = testing::MastCalibration(1.0);
+  const auto ground = testing::GroundWithTexture(5), elsewhere = testing::GroundWithTexture(21);
+  TwoSubmaps s;
+  const Eigen::Isometry3d T_world_s0 = Eigen::Isometry3d::Identity();
+  const Eigen::Isometry3d T_world_s1 = BodyPose(0.3, 0.0, 0.1, newer_roll_rad);
+  s.older.id = 0;
+  s.newer.id = 1;
+  for (int i = 0; i < 3; ++i)
+    s.older.keyframes.push_back(testing::PlaneKeyframe(ground, BodyPose(0.5 * i, 0.0, 0.0), calib, i, T_world_s0));
+  s.newer.keyframes.push_back(testing::PlaneKeyframe(elsewhere, BodyPose(3.0, 2.0, 1.0), calib, 3, T_world_s1));
+  // Noise textures all look alike to a vocabulary; "elsewhere" gets descriptors of another world.
+  cv::randu(s.newer.keyframes.back().descriptors, 0, 256);
+  for (int i = 1; i < 3; ++i)
+    s.newer.keyframes.push_back(
+        testing::PlaneKeyframe(ground, BodyPose(0.5 * i + 0.05, 0.1, 0.05), calib, 3 + i, T_world_s1));
+  s.T_newer_older_true = T_world_s1.inverse() * T_world_s0;
+  return s;
+}
+
+std::shared_ptr<KeyframeBowCache> PlaneCache() {
+  auto cache = std::make_shared<KeyframeBowCache>();
+  cache->Configure(testing::PlaneVocabulary(testing::MastCalibration(1.0)), "plane", MatchKfConfig{}.direct_index_level);
+  return cache;
+}
+
+MatchResult RunMatch(const TwoSubmaps& s, KfMatcher* matcher) {
+  matcher->OnSubmapClosed(s.older);
+  matcher->OnSubmapClosed(s.newer);
+  return matcher->Match(s.newer, s.older, UncertainPose{});
+}
+
+TEST(KfMatcher, RecoversTheInducedSubmapTransformWithAPositiveDefiniteCovariance) {
+  const TwoSubmaps s = MakeSubmaps(0.0);
+  KfMatcher matcher(MatchKfConfig{}, PlaneCache());
+  const MatchResult r = RunMatch(s, &matcher);
+  ASSERT_TRUE(r.accepted) << r.reason;
+  EXPECT_EQ(r.modality, "kf");
+  const Eigen::Isometry3d error = s.T_newer_older_true.inverse() * r.T_query_match;
+  EXPECT_LT(error.translation().norm(), 0.02) << "m";
+  EXPECT_LT(Eigen::AngleAxisd(error.linear()).angle(), 0.5 * M_PI / 180.0) << "rad";
+  EXPECT_EQ(r.cov.llt().info(), Eigen::Success) << "positive definite";
+  EXPECT_TRUE(IsCovariance(r.cov));
+  EXPECT_EQ(matcher.global_threshold().count(), 3) << "one evaluation per keyframe of the newer submap";
+}
+
+TEST(KfMatcher, RejectsATiltedInducedTransformAsRollPitch) {
+  const TwoSubmaps tilted = MakeSubmaps(5.0 * M_PI / 180.0);  // the newer "submap frame" is rolled 5°
+  KfMatcher matcher(MatchKfConfig{}, PlaneCache());
+  EXPECT_EQ(RunMatch(tilted, &matcher).reason, "roll_pitch");
+  MatchKfConfig loose;
+  loose.max_roll_pitch_rad = 10.0 * M_PI / 180.0;
+  KfMatcher tolerant(loose, PlaneCache());
+  EXPECT_TRUE(RunMatch(tilted, &tolerant).accepted) << "the threshold is the config's";
+}
+
+TEST(KfMatcher, BowVectorsAreComputedOnceAndSharedWhileThresholdsStayPerInstance) {
+  const TwoSubmaps s = MakeSubmaps(0.0);
+  const auto cache = PlaneCache();
+  KfMatcher a(MatchKfConfig{}, cache), b(MatchKfConfig{}, cache);
+  for (KfMatcher* m : {&a, &b}) {
+    m->OnSubmapClosed(s.older);
+    m->OnSubmapClosed(s.newer);
+  }
+  EXPECT_EQ(cache->transforms(), 6) << "six keyframes, transformed once each";
+  EXPECT_TRUE(a.Match(s.newer, s.older, UncertainPose{}).accepted);
+  EXPECT_EQ(a.global_threshold().count(), 3);
+  EXPECT_EQ(b.global_threshold().count(), 0) << "s_min/s_max belong to one matcher";
+  EXPECT_EQ(cache->transforms(), 6) << "matching transforms nothing";
+}
+
+TEST(KfMatcher, TheFirstEvaluationAloneFailsTheGlobalThreshold) {
+  TwoSubmaps s = MakeSubmaps(0.0);
+  s.newer.keyframes.erase(s.newer.keyframes.begin());  // keep only keyframes that match
+  s.newer.keyframes.resize(1);
+  KfMatcher matcher(MatchKfConfig{}, PlaneCache());
+  EXPECT_EQ(RunMatch(s, &matcher).reason, "bow_global_threshold");
+}
+
+TEST(KfMatcher, ConfigAndVocabularyErrorsAreNamed) {
+  MatchKfConfig even;
+  even.window_keyframes = 4;
+  std::string why;
+  EXPECT_FALSE(even.IsValid(&why));
+  EXPECT_NE(why.find("window_keyframes"), std::string::npos) << why;
+  MatchKfConfig missing;
+  missing.vocabulary_file = "/nonexistent/vocab.bin";
+  try {
+    MakeKfMatcher(missing, nullptr);
+    ADD_FAILURE() << "a missing vocabulary must throw";
+  } catch (const bow::VocabularyError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/vocab.bin"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace regolith::slam
