@@ -1,16 +1,11 @@
 #include "scenarios/yaml_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
 namespace regolith::scenarios {
 namespace {
-
-std::string FormatNumber(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 
 std::string ScalarText(const YAML::Node& node) {
   if (node.IsScalar()) return node.Scalar();
@@ -26,24 +21,6 @@ std::string Join(const std::set<std::string>& keys) {
 }
 
 }  // namespace
-
-bool Bound::Contains(double v) const {
-  if (std::isnan(v)) return false;
-  const bool lo_ok = lo_open ? v > lo : v >= lo;
-  const bool hi_ok = hi_open ? v < hi : v <= hi;
-  return lo_ok && hi_ok;
-}
-
-std::string Bound::Describe() const {
-  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
-  if (has_lo && has_hi) {
-    return "must be in " + std::string(lo_open ? "(" : "[") + FormatNumber(lo) + ", " +
-           FormatNumber(hi) + (hi_open ? ")" : "]");
-  }
-  if (has_lo) return std::string("must be ") + (lo_open ? "> " : ">= ") + FormatNumber(lo);
-  if (has_hi) return std::string("must be ") + (hi_open ? "< " : "<= ") + FormatNumber(hi);
-  return "must be a finite number";
-}
 
 int LineOf(const YAML::Node& node, int fallback) {
   if (!node.IsDefined()) return fallback;
@@ -113,6 +90,11 @@ void MapReader::Fail(const std::string& key, const std::string& what) const {
   throw ScenarioError(file_ + ":" + std::to_string(LineOf(key)) + ": " + KeyPath(key) + ": " + what);
 }
 
+void MapReader::FailPath(const std::string& relative_path, const std::string& what) const {
+  const std::string first = relative_path.substr(0, relative_path.find('.'));
+  throw ScenarioError(file_ + ":" + std::to_string(LineOf(first)) + ": " + KeyPath(relative_path) + ": " + what);
+}
+
 void MapReader::FailHere(const std::string& what) const {
   throw ScenarioError(file_ + ":" + std::to_string(line_) + ": " +
                       (path_.empty() ? "" : path_ + ": ") + what);
@@ -133,24 +115,31 @@ void MapReader::Get(const std::string& key, float* out, Bound bound) {
 }
 
 void MapReader::Get(const std::string& key, int* out, Bound bound) {
+  int64_t v = *out;
+  Get(key, &v, Bound{std::max(bound.lo, -2147483648.0), std::min(bound.hi, 2147483647.0), bound.lo_open, bound.hi_open});
+  *out = static_cast<int>(v);
+}
+
+void MapReader::Get(const std::string& key, int64_t* out, Bound bound) {
   const YAML::Node n = Lookup(key);
   if (!n.IsDefined()) return;
-  int v = 0;
-  if (!n.IsScalar() || !YAML::convert<int>::decode(n, v)) {
+  int64_t v = 0;
+  if (!n.IsScalar() || !YAML::convert<int64_t>::decode(n, v)) {
     Fail(key, "'" + ScalarText(n) + "' is not an integer");
   }
-  if (!bound.Contains(v)) Fail(key, n.Scalar() + " " + bound.Describe());
+  if (!bound.Contains(static_cast<double>(v))) Fail(key, n.Scalar() + " " + bound.Describe());
   *out = v;
 }
 
-void MapReader::Get(const std::string& key, uint64_t* out) {
+void MapReader::Get(const std::string& key, uint64_t* out, Bound bound) {
   const YAML::Node n = Lookup(key);
   if (!n.IsDefined()) return;
-  uint64_t v = 0;
-  if (!n.IsScalar() || n.Scalar().find('-') != std::string::npos ||
-      !YAML::convert<uint64_t>::decode(n, v)) {
+  if (!n.IsScalar() || n.Scalar().find('-') != std::string::npos) {
     Fail(key, "'" + ScalarText(n) + "' is not a non-negative integer");
   }
+  uint64_t v = 0;
+  if (!YAML::convert<uint64_t>::decode(n, v)) Fail(key, "'" + n.Scalar() + "' is not a non-negative integer");
+  if (!bound.Contains(static_cast<double>(v))) Fail(key, n.Scalar() + " " + bound.Describe());
   *out = v;
 }
 
@@ -188,9 +177,9 @@ void MapReader::Get(const std::string& key, Eigen::Vector3d* out) {
 }
 
 void MapReader::GetDeg(const std::string& key, double* out_rad, Bound bound_deg) {
-  double deg = *out_rad * 180.0 / M_PI;
+  double deg = slam::config::RadToDeg(*out_rad);
   Get(key, &deg, bound_deg);
-  if (Has(key)) *out_rad = deg * M_PI / 180.0;
+  if (Has(key)) *out_rad = slam::config::DegToRad(deg);
 }
 
 MapReader MapReader::Child(const std::string& key) {

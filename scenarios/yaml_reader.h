@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "slam/common/config_bound.h"
+
 namespace regolith::scenarios {
 
 /// A scenario file error; what() is the full one-line message.
@@ -18,19 +20,9 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// An allowed interval for a number; open or closed at each end.
-struct Bound {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;
-  bool hi_open = false;
-  static Bound Any() { return {}; }
-  static Bound Positive() { return {0.0, Bound{}.hi, true, false}; }
-  static Bound NonNegative() { return {0.0, Bound{}.hi, false, false}; }
-  static Bound Closed(double lo, double hi) { return {lo, hi, false, false}; }
-  bool Contains(double v) const;
-  std::string Describe() const;  ///< e.g. "must be > 0", "must be in [0, 1]"
-};
+/// An allowed interval for a number; open or closed at each end (one type with the SLAM
+/// config description, so scenario and SLAM bounds read and print alike).
+using Bound = slam::config::Bound;
 
 class MapReader {
  public:
@@ -41,7 +33,8 @@ class MapReader {
   /// Reads `key` into *out if present (keeping the default otherwise); checks type and bound.
   void Get(const std::string& key, double* out, Bound bound = Bound::Any());
   void Get(const std::string& key, int* out, Bound bound = Bound::Any());
-  void Get(const std::string& key, uint64_t* out);
+  void Get(const std::string& key, int64_t* out, Bound bound = Bound::Any());
+  void Get(const std::string& key, uint64_t* out, Bound bound = Bound::Any());
   void Get(const std::string& key, bool* out);
   void Get(const std::string& key, float* out, Bound bound = Bound::Any());
   void Get(const std::string& key, std::string* out);
@@ -58,6 +51,9 @@ class MapReader {
 
   /// Error at `key` (its line), message "file:line: path.key: what".
   [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
+  /// Error at the line of the first key of `relative_path` ("a.b" -> a), message
+  /// "file:line: path.relative_path: what" (cross-field errors from a nested IsValid).
+  [[noreturn]] void FailPath(const std::string& relative_path, const std::string& what) const;
   /// Error at this map's own line.
   [[noreturn]] void FailHere(const std::string& what) const;
   std::string KeyPath(const std::string& key) const;

@@ -9,26 +9,10 @@
 namespace regolith::sim {
 namespace {
 
-/// Pinhole + radial-tangential projection (OpenCV order k1 k2 p1 p2) of a point with z > 0.
-Eigen::Vector2d ProjectPoint(const PinholeCamera& k, const Eigen::Vector3d& p) {
-  const double x = p.x() / p.z(), y = p.y() / p.z();
-  if (!k.HasDistortion()) return {k.fx * x + k.cx, k.fy * y + k.cy};
-  const double r2 = x * x + y * y, radial = 1.0 + k.k1 * r2 + k.k2 * r2 * r2;
-  const double xd = x * radial + 2 * k.p1 * x * y + k.p2 * (r2 + 2 * x * x);
-  const double yd = y * radial + k.p1 * (r2 + 2 * y * y) + 2 * k.p2 * x * y;
-  return {k.fx * xd + k.cx, k.fy * yd + k.cy};
-}
-
-/// Normalised ray (x, y) of pixel (u, v): the inverse of ProjectPoint by fixed-point iteration.
+/// Normalised ray (x, y) of pixel (u, v): the camera's inverse distortion (camera.h).
 Eigen::Vector2d UnprojectPixel(const PinholeCamera& k, double u, double v) {
   const Eigen::Vector2d d((u - k.cx) / k.fx, (v - k.cy) / k.fy);
-  if (!k.HasDistortion()) return d;
-  Eigen::Vector2d xy = d;
-  for (int it = 0; it < 20; ++it) {
-    const Eigen::Vector2d pd = ProjectPoint(k, Eigen::Vector3d(xy.x(), xy.y(), 1.0));
-    xy -= Eigen::Vector2d((pd.x() - k.cx) / k.fx, (pd.y() - k.cy) / k.fy) - d;
-  }
-  return xy;
+  return k.HasDistortion() ? k.Undistort(d) : d;
 }
 
 /// Depth of the subsampled grid at full-resolution pixel (u, v): bilinear where the four
@@ -123,7 +107,7 @@ double FrameOverlap::Fraction(const Frame& a, const Frame& b, int step) const {
     ++tested;
     const Eigen::Vector3d p = b.T_cam_world * a.points_world[k].cast<double>();
     if (p.z() <= 1e-6 || p.norm() > config_.near_range_m) continue;
-    const Eigen::Vector2d uv = ProjectPoint(camera_, p);
+    const Eigen::Vector2d uv = camera_.Project(p);
     if (uv.x() < 0 || uv.y() < 0 || uv.x() > camera_.width - 1 || uv.y() > camera_.height - 1) continue;
     const double tol = config_.depth_tolerance_m + config_.depth_tolerance_rel * p.z();
     const float z_b = SampleDepth(b.depth, s, uv.x(), uv.y(), tol);

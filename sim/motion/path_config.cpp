@@ -4,14 +4,12 @@
 
 #include "sim/motion/path_plan.h"
 #include "sim/motion/trajectory.h"
+#include "terrain/validation.h"
 
 namespace regolith::sim {
 namespace {
 
-bool Fail(std::string* why, const std::string& message) {
-  if (why) *why = message;
-  return false;
-}
+using terrain::Fail;
 
 template <typename T>
 std::string Field(const std::string& where, const char* field, const T& value, const char* rule) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "sim/render/renderer.h"
+#include "terrain/validation.h"
 
 namespace regolith::sim {
 
@@ -14,10 +15,7 @@ std::string Num(double v) {
   return os.str();
 }
 
-bool Fail(std::string* why, const std::string& message) {
-  if (why) *why = message;
-  return false;
-}
+using terrain::Fail;
 }  // namespace
 
 Brdf ParseBrdf(const std::string& name) {

@@ -10,11 +10,6 @@
 namespace regolith::slam {
 namespace {
 
-bool Fail(std::string* why, const std::string& message) {
-  if (why) *why = message;
-  return false;
-}
-
 /// Strongest features per grid cell, taken round-robin (rank 0 of every cell, then rank 1, ...)
 /// so that the total cap does not undo the spatial balance.
 std::vector<cv::KeyPoint> Bucket(const std::vector<cv::KeyPoint>& candidates, cv::Size size,
@@ -60,13 +55,14 @@ float SampleDisparity(const cv::Mat& disparity_px, const cv::Point2f& pt) {
 }  // namespace
 
 bool KeyframeConfig::IsValid(std::string* why) const {
-  if (grid_cols < 1 || grid_rows < 1) return Fail(why, "keyframe.grid_cols/grid_rows must be >= 1");
-  if (max_per_cell < 1 || max_features < 1 || detect_features < max_features)
-    return Fail(why, "keyframe needs max_per_cell >= 1 and detect_features >= max_features >= 1");
-  if (fast_threshold < 1) return Fail(why, "keyframe.fast_threshold must be >= 1");
-  if (pyramid_levels < 1 || !(pyramid_scale > 1.0)) return Fail(why, "keyframe pyramid: levels >= 1, scale > 1");
-  if (!(min_depth_m >= 0.0 && max_depth_m > min_depth_m)) return Fail(why, "keyframe needs 0 <= min_depth_m < max_depth_m");
-  if (!(image_scale > 0.0 && image_scale <= 1.0)) return Fail(why, "keyframe.image_scale must be in (0, 1]");
+  using config::Fail;
+  if (!config::Validate(*this, why)) return false;
+  if (detect_features < max_features)
+    return Fail(why, "detect_features: " + std::to_string(detect_features) + " must be >= max_features (" +
+                         std::to_string(max_features) + ")");
+  if (!(max_depth_m > min_depth_m))
+    return Fail(why, "max_depth_m: " + config::ShortestText(max_depth_m) + " must be > min_depth_m (" +
+                         config::ShortestText(min_depth_m) + ")");
   return true;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "slam/common/config_fields.h"
 #include "slam/common/types.h"
 
 namespace regolith::slam {
@@ -20,12 +21,27 @@ struct KeyframeConfig {
   int max_features = 1000;        ///< total cap, filled round-robin over the cells [features]
   int detect_features = 4000;     ///< ORB candidates before bucketing [features]
   int fast_threshold = 12;        ///< FAST intensity threshold [grey levels]
-  int pyramid_levels = 8;         ///< ORB pyramid levels
-  double pyramid_scale = 1.2;     ///< ORB pyramid scale factor
+  int pyramid_levels = 8;         ///< ORB pyramid levels [-]
+  double pyramid_scale = 1.2;     ///< ORB pyramid scale factor [-]
   double min_depth_m = 0.3;       ///< features nearer than this get no 3D point [m]
   double max_depth_m = 6.0;       ///< features farther than this get no 3D point [m]
-  double image_scale = 1.0;       ///< scale of the stored left image (features stay at full scale)
-  bool IsValid(std::string* why) const;
+  double image_scale = 1.0;       ///< scale of the stored left image (features stay at full scale) [-]
+  template <class V>
+  void VisitFields(V& v) {
+    using config::Bound;
+    v.Num("grid_cols", grid_cols, "cells", Bound::Closed(1, 64), "bucketing grid columns");
+    v.Num("grid_rows", grid_rows, "cells", Bound::Closed(1, 64), "bucketing grid rows");
+    v.Num("max_per_cell", max_per_cell, "features", Bound::Closed(1, 100000), "cap of features per cell");
+    v.Num("max_features", max_features, "features", Bound::Closed(1, 100000), "total cap, filled round-robin over the cells");
+    v.Num("detect_features", detect_features, "features", Bound::Closed(1, 100000), "ORB candidates before bucketing, >= max_features");
+    v.Num("fast_threshold", fast_threshold, "grey", Bound::Closed(1, 255), "FAST intensity threshold");
+    v.Num("pyramid_levels", pyramid_levels, "-", Bound::Closed(1, 16), "ORB pyramid levels");
+    v.Num("pyramid_scale", pyramid_scale, "-", Bound::OpenClosed(1, 4), "ORB pyramid scale factor");
+    v.Num("min_depth_m", min_depth_m, "m", Bound::NonNegative(), "features nearer than this get no 3D point");
+    v.Num("max_depth_m", max_depth_m, "m", Bound::Positive(), "features farther than this get no 3D point, > min_depth_m");
+    v.Num("image_scale", image_scale, "-", Bound::OpenClosed(0, 1), "scale of the stored left image (features stay at full scale)");
+  }
+  bool IsValid(std::string* why) const;  ///< = config::Validate + detect >= max features, depth range
 };
 
 struct Keyframe {
