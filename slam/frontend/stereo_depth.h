@@ -33,7 +33,7 @@ struct StereoDepthConfig {
   double max_range_m = 20.0;     ///< hard cap on cloud depth (z) [m]; the σ_z bound below usually binds first
   double disparity_sigma_px = 0.25;  ///< 1σ SGM disparity error [px], for σ_z = z²·σ_d/(f·b)
   double max_depth_sigma_m = 0.15;   ///< cloud points need an expected depth error σ_z below this [m]
-  double min_texture_grey = 1.5;     ///< no disparity where the mean |∂I/∂u| over the block is below this [grey/px]
+  double min_texture_grey = 0.75;    ///< no disparity where the mean |∂I/∂u| over the block is below this [grey/px]
   int cloud_stride_px = 2;       ///< take every n-th pixel in u and v for the cloud [px]
   bool IsValid(std::string* why) const;
 };

@@ -113,5 +113,28 @@ TEST(ScenarioSubmapClouds, WithoutTheFiltersTheOutliersAreBack) {
   EXPECT_GT(fraction, 0.01) << "without range, texture and multi-frame checks the clouds carry the issue's outliers";
 }
 
+// The texture test removes sky and flat shadow, not ground: SGM keeps its validity on the surface
+// within 6 m (the measure of `regolith bench realism`) within 1 point of the validity without
+// it. Measured min_texture_grey 0.5 / 0.75 / 1.0 / 1.25: validity 0.785 / 0.784 / 0.768 / 0.709
+// (0.785 without), outliers 0.59 / 0.36 / 0.22 / 0.10 % (0.62 % with range and 2 frames only).
+TEST(ScenarioSubmapClouds, TextureTestKeepsTheSgmValidityOnTheSurface) {
+  const SimulatedRun& run = EtnaQuickRun();
+  slam::StereoDepthConfig with, without;
+  without.min_texture_grey = 0.0;
+  for (size_t i : {run.dataset->size() / 3, 2 * run.dataset->size() / 3}) {
+    const slam::StereoFrame frame = run.dataset->LoadFrame(i);
+    const cv::Mat gt = sim::ReadDepthExr(run.dataset_dir + "/depth/" + std::to_string(frame.t_ns) + ".exr");
+    const cv::Mat surface = (gt > 0.0f) & (gt < 6.0f);
+    auto validity = [&](const slam::StereoDepthConfig& c) {
+      const cv::Mat valid = slam::ComputeDisparity(frame.left, frame.right, c) > 0.0f;
+      return double(cv::countNonZero(valid & surface)) / std::max(1, cv::countNonZero(surface));
+    };
+    const double v_with = validity(with), v_without = validity(without);
+    std::printf("frame %zu: SGM validity on the surface within 6 m %.4f with the texture test, %.4f without\n", i,
+                v_with, v_without);
+    EXPECT_GE(v_with, v_without - 0.01) << "frame " << i << ": the texture test must not remove textured ground";
+  }
+}
+
 }  // namespace
 }  // namespace regolith::scenarios::testing

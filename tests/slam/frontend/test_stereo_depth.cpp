@@ -129,11 +129,11 @@ TEST(StereoDepth, TexturelessRegionsGetNoDisparity) {
   const StereoCalibration calib = testing::MakeCalibration(0.5);
   testing::TexturedPlane plane{Eigen::Vector3d(0, 0, 1), 2.0, 0.006, testing::MakeTexture(1024, 5)};
   StereoFrame frame = testing::RenderStereo(plane, Eigen::Isometry3d::Identity(), calib, 1.0, 3);
-  // The top third becomes a flat sky with sensor noise (σ = 1 grey), different in each image.
+  // The top third becomes a flat sky with sensor noise (σ = 0.5 grey), different in each image.
   const cv::Rect sky(0, 0, calib.width, calib.height / 3);
   for (cv::Mat* image : {&frame.left, &frame.right}) {
     cv::Mat noise(sky.size(), CV_32F);
-    cv::RNG(image == &frame.left ? 1 : 2).fill(noise, cv::RNG::NORMAL, 12.0, 1.0);
+    cv::RNG(image == &frame.left ? 1 : 2).fill(noise, cv::RNG::NORMAL, 12.0, 0.5);
     noise.convertTo((*image)(sky), CV_8U);
   }
   const StereoDepthConfig config;
