@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
+#include "scenarios/config_docs.h"
 #include "scenarios/slam_config_yaml.h"
 #include "scenarios/yaml_reader.h"
 
@@ -17,6 +19,13 @@ std::string ErrorOf(const std::string& yaml) {
     return e.what();
   }
   return "";
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 TEST(SlamConfigYaml, OverridesApplyWithUnitsAndTheRestKeepsDefaults) {
@@ -68,6 +77,78 @@ TEST(SlamConfigYaml, MissingAndMalformedFilesAreNamed) {
   } catch (const ScenarioError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
+}
+
+// The one config description (slam/common/config_fields.h) drives reading, writing, validation
+// and the docs table; these tests fail when one of them drifts from the description.
+TEST(ConfigFields, ReadmeTableIsTheGeneratedOne) {
+  const std::string path = std::string(REGOLITH_SOURCE_DIR) + "/scenarios/README.md";
+  const std::string readme = ReadFile(path);
+  ASSERT_FALSE(readme.empty()) << path;
+  EXPECT_EQ(GeneratedSection(readme, kSlamTableBegin, kSlamTableEnd), SlamSettingsDocsTable())
+      << "stale table: run `regolith config --update-readme scenarios/README.md`";
+}
+
+TEST(ConfigFields, EveryDescribedKeyIsWrittenAndReadBack) {
+  const std::vector<FieldDoc> rows = DescribeFields(SlamSettings{}, "slam");
+  ASSERT_GT(rows.size(), 40u);
+  const YAML::Node written = SlamSettingsToYaml(SlamSettings{});
+  for (const FieldDoc& row : rows) {
+    std::stringstream path(row.key.substr(5));  // without "slam."
+    std::string part;
+    std::vector<std::string> parts;
+    while (std::getline(path, part, '.')) parts.push_back(part);
+    YAML::Node cur = written;
+    for (const auto& p : parts) cur = cur[p];
+    EXPECT_TRUE(cur.IsScalar()) << row.key << " is described but not written";
+    EXPECT_EQ(cur.Scalar(), row.value) << row.key << ": written value differs from the documented default";
+    EXPECT_FALSE(row.unit.empty()) << row.key << " has no unit";
+    EXPECT_FALSE(row.doc.empty()) << row.key << " has no doc";
+  }
+  EXPECT_EQ(ErrorOf(YAML::Dump(written)), "") << "the written defaults read back";
+}
+
+TEST(ConfigFields, AnglesAndNumbersPrintShortAndExact) {
+  SlamSettings s;
+  const YAML::Node n = SlamSettingsToYaml(s);
+  EXPECT_EQ(n["submap"]["max_rotation_sigma_deg"].Scalar(), "2") << "degrees as the user wrote them";
+  EXPECT_EQ(n["submap"]["keyframe_rotation_deg"].Scalar(), "10");
+  EXPECT_EQ(n["depth"]["min_range_m"].Scalar(), "0.3");
+  s.pipeline.submap.max_rotation_sigma_rad = 0.035;  // 2.0053522829578814 deg: needs all digits
+  s.pipeline.depth.max_range_m = 0.1 + 0.2;          // 0.30000000000000004
+  SlamSettings back;
+  ApplySlamOverrides(SlamSettingsToYaml(s), "config.yaml", &back);
+  EXPECT_EQ(back.pipeline.submap.max_rotation_sigma_rad, 0.035) << "bit-exact round trip";
+  EXPECT_EQ(back.pipeline.depth.max_range_m, 0.1 + 0.2) << "bit-exact round trip";
+  EXPECT_EQ(slam::config::ShortestText(1e-4), "0.0001");
+  EXPECT_EQ(slam::config::ShortestText(2.5f), "2.5");
+}
+
+TEST(ConfigFields, ValidationNamesTheNestedFieldAndValue) {
+  slam::PipelineConfig c;
+  c.submap.keyframe.grid_cols = 0;
+  std::string why;
+  EXPECT_FALSE(c.IsValid(&why));
+  EXPECT_EQ(why, "submap.keyframe.grid_cols: 0 must be in [1, 64]");
+  c = {};
+  c.depth.num_disparities_px = 40;  // in bounds, not a multiple of 16: a cross-field check
+  EXPECT_FALSE(c.IsValid(&why));
+  EXPECT_EQ(why, "depth.num_disparities_px: 40 must be a multiple of 16");
+  c = {};
+  c.footprint_cell_m = std::nan("");
+  EXPECT_FALSE(c.IsValid(&why));
+  EXPECT_EQ(why, "footprint_cell_m: nan must be > 0");
+  EXPECT_TRUE(slam::PipelineConfig{}.IsValid(&why)) << why;
+}
+
+TEST(ConfigFields, CrossFieldErrorsInYamlNameTheirLine) {
+  EXPECT_EQ(ErrorOf("depth:\n  p1: 8\n  p2: 4\n"), "slam.yaml:3: slam.depth.p2: 4 must be > p1 (8)");
+  EXPECT_EQ(ErrorOf("submap:\n  keyframe:\n    max_features: 5000\n"),
+            "slam.yaml:3: slam.submap.keyframe.detect_features: 4000 must be >= max_features (5000)");
+  EXPECT_EQ(ErrorOf("submap:\n  max_rotation_sigma_deg: 0\n"),
+            "slam.yaml:2: slam.submap.max_rotation_sigma_deg: 0 must be in (0, 180]");
+  EXPECT_EQ(ErrorOf("{simulated_odometry: {seed: -3}}"),
+            "slam.yaml:1: slam.simulated_odometry.seed: '-3' is not a non-negative integer");
 }
 
 }  // namespace
