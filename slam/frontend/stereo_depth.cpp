@@ -11,11 +11,6 @@
 namespace regolith::slam {
 namespace {
 
-bool Fail(std::string* why, const std::string& message) {
-  if (why) *why = message;
-  return false;
-}
-
 void CheckCalibration(const StereoCalibration& calib, const char* where) {
   if (!(calib.fx() > 0.0 && calib.fy() > 0.0 && calib.baseline_m > 0.0)) {
     std::ostringstream os;
@@ -28,26 +23,17 @@ void CheckCalibration(const StereoCalibration& calib, const char* where) {
 }  // namespace
 
 bool StereoDepthConfig::IsValid(std::string* why) const {
-  if (min_disparity_px < 0) return Fail(why, "stereo_depth.min_disparity_px must be >= 0");
-  if (num_disparities_px <= 0 || num_disparities_px % 16 != 0)
-    return Fail(why, "stereo_depth.num_disparities_px must be a positive multiple of 16, got " +
-                         std::to_string(num_disparities_px));
-  if (block_size_px < 1 || block_size_px > 11 || block_size_px % 2 == 0)
-    return Fail(why, "stereo_depth.block_size_px must be odd in [1, 11], got " +
-                         std::to_string(block_size_px));
-  if (p1 <= 0 || p2 <= p1) return Fail(why, "stereo_depth needs 0 < p1 < p2");
-  if (uniqueness_ratio_pct < 0 || uniqueness_ratio_pct > 100)
-    return Fail(why, "stereo_depth.uniqueness_ratio_pct must be in [0, 100]");
-  if (speckle_window_px < 0 || speckle_range_px < 0)
-    return Fail(why, "stereo_depth speckle window/range must be >= 0");
-  if (pre_filter_cap < 1 || pre_filter_cap > 63)
-    return Fail(why, "stereo_depth.pre_filter_cap must be in [1, 63]");
-  if (!(min_range_m >= 0.0 && max_range_m > min_range_m))
-    return Fail(why, "stereo_depth needs 0 <= min_range_m < max_range_m");
-  if (cloud_stride_px < 1) return Fail(why, "stereo_depth.cloud_stride_px must be >= 1");
-  if (!(disparity_sigma_px > 0.0) || !(max_depth_sigma_m > 0.0))
-    return Fail(why, "stereo_depth needs disparity_sigma_px > 0 and max_depth_sigma_m > 0");
-  if (!(min_texture_grey >= 0.0)) return Fail(why, "stereo_depth.min_texture_grey must be >= 0");
+  using config::Fail;
+  if (!config::Validate(*this, why)) return false;
+  if (num_disparities_px % 16 != 0)
+    return Fail(why, "num_disparities_px: " + std::to_string(num_disparities_px) + " must be a multiple of 16");
+  if (block_size_px % 2 == 0)
+    return Fail(why, "block_size_px: " + std::to_string(block_size_px) + " must be odd");
+  if (p2 <= p1)
+    return Fail(why, "p2: " + std::to_string(p2) + " must be > p1 (" + std::to_string(p1) + ")");
+  if (!(max_range_m > min_range_m))
+    return Fail(why, "max_range_m: " + config::ShortestText(max_range_m) + " must be > min_range_m (" +
+                         config::ShortestText(min_range_m) + ")");
   return true;
 }
 

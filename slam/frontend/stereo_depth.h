@@ -10,6 +10,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "slam/common/config_fields.h"
 #include "slam/common/types.h"
 
 namespace regolith::slam {
@@ -35,7 +36,28 @@ struct StereoDepthConfig {
   double max_depth_sigma_m = 0.15;   ///< cloud points need an expected depth error σ_z below this [m]
   double min_texture_grey = 0.75;    ///< no disparity where the mean |∂I/∂u| over the block is below this [grey/px]
   int cloud_stride_px = 2;       ///< take every n-th pixel in u and v for the cloud [px]
-  bool IsValid(std::string* why) const;
+  template <class V>
+  void VisitFields(V& v) {
+    using config::Bound;
+    v.Num("min_disparity_px", min_disparity_px, "px", Bound::NonNegative(), "smallest disparity searched");
+    v.Num("num_disparities_px", num_disparities_px, "px", Bound::Closed(16, 512), "disparity search range, a multiple of 16");
+    v.Num("block_size_px", block_size_px, "px", Bound::Closed(1, 11), "matching window side, odd");
+    v.Num("p1", p1, "grey²", Bound::Closed(1, 1e6), "SGM penalty for |Δd| = 1, times block_size²");
+    v.Num("p2", p2, "grey²", Bound::Closed(1, 1e6), "SGM penalty for |Δd| > 1, times block_size², > p1");
+    v.Num("uniqueness_ratio_pct", uniqueness_ratio_pct, "%", Bound::Closed(0, 100), "best cost must beat the 2nd best by this margin");
+    v.Num("speckle_window_px", speckle_window_px, "px²", Bound::NonNegative(), "regions smaller than this are speckles and removed");
+    v.Num("speckle_range_px", speckle_range_px, "px", Bound::NonNegative(), "max disparity variation inside one region");
+    v.Num("disp12_max_diff_px", disp12_max_diff_px, "px", Bound::Any(), "left-right consistency tolerance, < 0 disables");
+    v.Num("pre_filter_cap", pre_filter_cap, "grey", Bound::Closed(1, 63), "clip of the x-derivative prefilter");
+    v.Flag("full_dp", full_dp, "8 paths (slow) instead of the 3-way parallel variant");
+    v.Num("min_range_m", min_range_m, "m", Bound::NonNegative(), "nearer depths are dropped from the cloud");
+    v.Num("max_range_m", max_range_m, "m", Bound::Positive(), "hard cap on cloud depth (z), > min_range_m; the σ_z bound usually binds first");
+    v.Num("cloud_stride_px", cloud_stride_px, "px", Bound::Closed(1, 64), "take every n-th pixel in u and v for the cloud");
+    v.Num("disparity_sigma_px", disparity_sigma_px, "px", Bound::Positive(), "1σ SGM disparity error, for σ_z = z²·σ_d/(f·b)");
+    v.Num("max_depth_sigma_m", max_depth_sigma_m, "m", Bound::Positive(), "cloud points need an expected depth error σ_z below this");
+    v.Num("min_texture_grey", min_texture_grey, "grey/px", Bound::NonNegative(), "no disparity where the mean |∂I/∂u| over the block is below this (0 disables)");
+  }
+  bool IsValid(std::string* why) const;  ///< = config::Validate + odd block, multiple of 16, p1 < p2, ranges
 };
 
 /// Result of the depth stage for one frame; every image is in the left rectified camera.
