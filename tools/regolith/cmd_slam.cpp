@@ -19,6 +19,7 @@ struct SlamArgs {
   std::string odometry;
   std::string matching;
   std::string config;
+  std::string vocabulary;
   int max_frames = 0;
   int64_t seed = -1;
 };
@@ -31,6 +32,7 @@ scenarios::SlamSettings ResolveSettings(const SlamArgs& args) {
   if (!args.config.empty()) settings = scenarios::ReadSlamSettingsFile(args.config, settings);
   if (!args.odometry.empty()) settings.odometry = args.odometry;
   if (!args.matching.empty()) settings.pipeline.matching = slam::ParseMatchingStrategy(args.matching);
+  if (!args.vocabulary.empty()) settings.pipeline.matchkf.vocabulary_file = args.vocabulary;
   if (args.seed >= 0) settings.simulated_odometry.seed = static_cast<uint64_t>(args.seed);
   std::string why;
   if (!settings.IsValid(&why)) throw std::invalid_argument("slam settings: " + why);
@@ -62,6 +64,8 @@ const CommandRegistrar kSlam{
       sub.add_option("--matching", args->matching, "Loop matching: none, 3d, kf or both")
           ->check(CLI::IsMember({"none", "3d", "kf", "both"}));
       sub.add_option("--config", args->config, "YAML file with SLAM settings (the `slam:` keys)");
+      sub.add_option("--vocabulary", args->vocabulary,
+                     "BoW vocabulary of --matching kf/both (regolith binary or DBoW2 .txt; default: data/vocabulary/regolith_orb_k10_l4.bin)");
       sub.add_option("--max-frames", args->max_frames, "Process only the first N frames (0 = all)")
           ->check(IntegerIn(0, std::numeric_limits<int>::max()));
       sub.add_option("--seed", args->seed, "Seed of the simulated odometry drift")->check(IntegerIn(0, std::numeric_limits<int64_t>::max()));
