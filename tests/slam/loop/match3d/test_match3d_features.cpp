@@ -51,8 +51,9 @@ TEST(Match3dFeatures, ObstaclesOnlyKeepsKeypointsAboveTheLocalGround) {
   const SubmapFeaturesPtr f = ComputeSubmapFeatures(0, *RockyScene(3), config);
   ASSERT_GT(f->size(), 0u);
   EXPECT_LT(f->size(), ComputeSubmapFeatures(0, *RockyScene(3), Match3dConfig{})->size());
-  // The ground of RockyScene undulates by ±4 cm: every obstacle keypoint stands above it.
-  for (const auto& p : f->keypoints->points) EXPECT_GT(p.z, 0.04 + config.features.obstacle_height_m - 0.02);
+  // The ground of RockyScene undulates by ±4 cm, so a cell's ground level is at least −4 cm:
+  // every obstacle keypoint stands obstacle_height_m above that.
+  for (const auto& p : f->keypoints->points) EXPECT_GT(p.z, -0.04 + config.features.obstacle_height_m);
   const std::vector<bool> above = AboveLocalGround(*f->cloud, config.features);
   size_t n_above = 0;
   for (bool b : above) n_above += b;
