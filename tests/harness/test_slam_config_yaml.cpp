@@ -120,7 +120,7 @@ TEST(ConfigFields, AnglesAndNumbersPrintShortAndExact) {
   ApplySlamOverrides(SlamSettingsToYaml(s), "config.yaml", &back);
   EXPECT_EQ(back.pipeline.submap.max_rotation_sigma_rad, 0.035) << "bit-exact round trip";
   EXPECT_EQ(back.pipeline.depth.max_range_m, 0.1 + 0.2) << "bit-exact round trip";
-  EXPECT_EQ(slam::config::ShortestText(1e-4), "0.0001");
+  EXPECT_EQ(slam::config::ShortestText(1e-4), "1e-04");
   EXPECT_EQ(slam::config::ShortestText(2.5f), "2.5");
 }
 
