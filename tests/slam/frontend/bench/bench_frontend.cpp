@@ -114,7 +114,7 @@ void BM_FrontendFrame(benchmark::State& state) {
     StereoFrame frame = seq.frames[static_cast<size_t>(k) % seq.frames.size()];
     frame.t_ns = k * 100'000'000LL;
     const OdometryEstimate odom = odometry.Update(frame.t_ns, testing::BodyPose(0.02 * k, 0.0, 0.0));
-    const SubmapFrameResult r = builder.AddFrame(ComputeDepthFrame(frame, seq.calib, {}), odom);
+    const SubmapFrameResult r = builder.AddFrame(ComputeDepthFrame(frame, seq.calib, {}), odom, odometry);
     keyframes += r.new_keyframe;
     submaps += r.finished != nullptr;
     ++k;
