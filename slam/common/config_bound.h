@@ -80,6 +80,15 @@ inline std::string ShortestDegText(double rad) {
     const double deg = std::strtod(buf, nullptr);
     if (DegToRad(deg) == rad) return ShortestText(deg);
   }
+  // No decimal of RadToDeg(rad) converts back exactly (0.035 rad): a degree value a few ulps
+  // away may, and its shortest text then reads back bit-exact.
+  double up = RadToDeg(rad), down = up;
+  for (int step = 0; step < 8; ++step) {
+    up = std::nextafter(up, std::numeric_limits<double>::infinity());
+    down = std::nextafter(down, -std::numeric_limits<double>::infinity());
+    if (DegToRad(up) == rad) return ShortestText(up);
+    if (DegToRad(down) == rad) return ShortestText(down);
+  }
   return ShortestText(RadToDeg(rad));
 }
 

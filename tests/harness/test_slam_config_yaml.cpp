@@ -52,7 +52,11 @@ TEST(SlamConfigYaml, WrittenSettingsReadBackToTheSameValues) {
   EXPECT_NEAR(back.pipeline.submap.max_rotation_sigma_rad, 0.05, 1e-12);
   EXPECT_EQ(back.simulated_odometry.seed, 99u);
   EXPECT_DOUBLE_EQ(back.pipeline.graph.cauchy_scale, 3.0);
-  EXPECT_EQ(YAML::Dump(SlamSettingsToYaml(back)), YAML::Dump(SlamSettingsToYaml(original)));
+  // Written, read and written again gives the same text. (An angle set in radians in code may
+  // have no degree decimal that converts back bit-exactly; after one trip it is a fixed point.)
+  SlamSettings again;
+  ApplySlamOverrides(SlamSettingsToYaml(back), "config.yaml", &again);
+  EXPECT_EQ(YAML::Dump(SlamSettingsToYaml(again)), YAML::Dump(SlamSettingsToYaml(back)));
 }
 
 TEST(SlamConfigYaml, BadValuesNameFileLineAndKey) {
@@ -99,7 +103,7 @@ TEST(ConfigFields, EveryDescribedKeyIsWrittenAndReadBack) {
     std::vector<std::string> parts;
     while (std::getline(path, part, '.')) parts.push_back(part);
     YAML::Node cur = written;
-    for (const auto& p : parts) cur = cur[p];
+    for (const auto& p : parts) cur.reset(cur[p]);  // reset: `cur = cur[p]` would overwrite `written`
     EXPECT_TRUE(cur.IsScalar()) << row.key << " is described but not written";
     EXPECT_EQ(cur.Scalar(), row.value) << row.key << ": written value differs from the documented default";
     EXPECT_FALSE(row.unit.empty()) << row.key << " has no unit";
@@ -118,7 +122,12 @@ TEST(ConfigFields, AnglesAndNumbersPrintShortAndExact) {
   s.pipeline.depth.max_range_m = 0.1 + 0.2;          // 0.30000000000000004
   SlamSettings back;
   ApplySlamOverrides(SlamSettingsToYaml(s), "config.yaml", &back);
-  EXPECT_EQ(back.pipeline.submap.max_rotation_sigma_rad, 0.035) << "bit-exact round trip";
+  // No double d has d·π/180 == 0.035 exactly: the nearest one is written, 1 ulp away at most.
+  EXPECT_NEAR(back.pipeline.submap.max_rotation_sigma_rad, 0.035, 1e-17) << "round trip within 1 ulp";
+  SlamSettings again;
+  ApplySlamOverrides(SlamSettingsToYaml(back), "config.yaml", &again);
+  EXPECT_EQ(again.pipeline.submap.max_rotation_sigma_rad, back.pipeline.submap.max_rotation_sigma_rad)
+      << "a value read from degrees round-trips bit-exactly";
   EXPECT_EQ(back.pipeline.depth.max_range_m, 0.1 + 0.2) << "bit-exact round trip";
   EXPECT_EQ(slam::config::ShortestText(1e-4), "1e-04");
   EXPECT_EQ(slam::config::ShortestText(2.5f), "2.5");
