@@ -49,7 +49,22 @@ Json RpeJson(const slam::RpeResult& r) {
           {"count", r.count}};
 }
 
-Json StrategyJson(const StrategyMetrics& m, const ScenarioRunResult& run) {
+// One candidate check, with its error against the ground truth where it was accepted.
+Json ConstraintJson(const slam::ConstraintRecord& r, bool correct, const std::vector<slam::PairTruth>& truth) {
+  Json j = {{"query", r.query_id},     {"match", r.match_id},           {"modality", r.modality},
+            {"accepted", r.accepted},  {"correct", correct},            {"overlap_score", r.overlap_score},
+            {"reason", r.reason}};
+  const slam::PairTruth* t = slam::FindPair(truth, r.query_id, r.match_id);
+  if (t) j["overlap_gt"] = t->overlap;
+  if (t && r.accepted) {
+    const slam::ConstraintError e = slam::RelativeError(r.T_query_match, t->T_query_match_gt);
+    j["error_position_m"] = e.position_m;
+    j["error_angle_deg"] = e.angle_rad * kDeg;
+  }
+  return j;
+}
+
+Json StrategyJson(const StrategyMetrics& m, const ScenarioRunResult& run, const std::vector<slam::PairTruth>& truth) {
   Json j;
   j["available"] = m.unavailable.empty();
   if (!m.unavailable.empty()) {
@@ -75,10 +90,7 @@ Json StrategyJson(const StrategyMetrics& m, const ScenarioRunResult& run) {
     if (s.name != m.strategy || !s.back_end) continue;
     const auto& records = s.back_end->constraints();
     for (size_t i = 0; i < records.size(); ++i) {
-      const auto& r = records[i];
-      j["constraints"].push_back({{"query", r.query_id}, {"match", r.match_id}, {"modality", r.modality},
-                                  {"accepted", r.accepted}, {"correct", bool(m.constraint_correct[i])},
-                                  {"overlap_score", r.overlap_score}, {"reason", r.reason}});
+      j["constraints"].push_back(ConstraintJson(records[i], bool(m.constraint_correct[i]), truth));
     }
     const auto& t = s.back_end->timings();
     j["timings"] = {{"candidates_s", t.candidates_s}, {"graph_s", t.graph_s}};
@@ -136,7 +148,7 @@ Json RunReportJson(const Scenario& s, const ScenarioRunResult& run, const RunEva
                                                           {"overlap", p.overlap}, {"should_match", p.should_match}});
   }
   j["loop_truth"]["should_match_pairs"] = should;
-  for (const auto& m : e.strategies) j["strategies"][m.strategy] = StrategyJson(m, run);
+  for (const auto& m : e.strategies) j["strategies"][m.strategy] = StrategyJson(m, run, e.truth);
   j["strategy_order"] = Json::array();
   for (const auto& m : e.strategies) j["strategy_order"].push_back(m.strategy);
   const auto& f = run.front_end_timings;

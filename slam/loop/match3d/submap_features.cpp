@@ -119,6 +119,27 @@ pcl::PointCloud<pcl::PointNormal>::Ptr IcpCloud(const Cloud& cloud, const Match3
   return out;
 }
 
+// Drops the points whose normal is undefined (fewer than three neighbours within the normal
+// radius): they cannot carry a keypoint, and as part of the search surface they only add NaN
+// normals to the CSHOT histograms (and a console warning per keypoint).
+void KeepPointsWithNormals(SubmapFeatures& f) {
+  Cloud::Ptr cloud(new Cloud);
+  pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
+  cloud->reserve(f.cloud->size());
+  normals->reserve(f.cloud->size());
+  for (size_t i = 0; i < f.cloud->size(); ++i) {
+    const pcl::Normal& n = (*f.normals)[i];
+    if (!std::isfinite(n.normal_x) || !std::isfinite(n.normal_y) || !std::isfinite(n.normal_z) ||
+        !std::isfinite(n.curvature)) {
+      continue;
+    }
+    cloud->push_back((*f.cloud)[i]);
+    normals->push_back(n);
+  }
+  f.cloud = cloud;
+  f.normals = normals;
+}
+
 }  // namespace
 
 SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const Match3dConfig& config) {
@@ -134,6 +155,7 @@ SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const
     return f;
   }
   f->normals = Normals<pcl::PointXYZRGB>(f->cloud, config.features.normal_radius_m);
+  KeepPointsWithNormals(*f);
   const std::vector<int> indices = DetectKeypoints(*f, config.features);
   f->detected_keypoints = static_cast<int>(indices.size());
   Cloud::Ptr detected(new Cloud);
