@@ -1,6 +1,5 @@
 #include "scenarios/scenario_run.h"
 
-#include <chrono>
 #include <stdexcept>
 
 #include "scenarios/adapter.h"
@@ -8,6 +7,7 @@
 #include "sim/motion/imu.h"
 #include "sim/motion/trajectory.h"
 #include "sim/render/renderer.h"
+#include "slam/common/stopwatch.h"
 #include "slam/frontend/simulated_odometry.h"
 #include "slam/pipeline/matcher_factory.h"
 #include "terrain/terrain.h"
@@ -15,8 +15,7 @@
 namespace regolith::scenarios {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 
 // One back end per strategy; matchers of different strategies share their per-submap caches.
 std::vector<StrategyRun> MakeBackEnds(const SlamSettings& settings,
@@ -78,7 +77,7 @@ ScenarioRunResult RunScenario(const Scenario& s, const SlamSettings& settings,
   while (!imu.empty() && imu.back().t_ns > end_ns) imu.pop_back();
   const sim::StereoRenderer renderer(terrain, s.rig, s.render);
   const slam::io::StereoRectifier rectifier = ToRectifier(s.rig);
-  run.timings.simulate_s += Since(t0);
+  run.timings.simulate_s += SecondsSince(t0);
 
   slam::FrontEnd front_end(settings.pipeline, rectifier.calibration(),
                            MakeScenarioOdometry(settings, trajectory, imu, s.start_epoch_ns));
@@ -99,7 +98,7 @@ ScenarioRunResult RunScenario(const Scenario& s, const SlamSettings& settings,
     const Eigen::Isometry3d T_world_body = trajectory.At(t_seq_ns).T_world_body;
     const sim::StereoPair pair = renderer.Render(T_world_body, s.LightingAt(t_seq_ns * 1e-9), k);
     const slam::StereoFrame frame = ToStereoFrame(t_ns, pair, rectifier);
-    run.timings.simulate_s += Since(t0);
+    run.timings.simulate_s += SecondsSince(t0);
     run.ground_truth.push_back({t_ns, T_world_body});
     for (; next_imu < imu.size() && imu[next_imu].t_ns <= t_seq_ns; ++next_imu) {
       slam::ImuSample sample = ToImuSample(imu[next_imu]);
@@ -120,7 +119,7 @@ ScenarioRunResult RunScenario(const Scenario& s, const SlamSettings& settings,
   }
   if (slam::SubmapPtr last = front_end.Finish()) close(last);
   run.front_end_timings = front_end.timings();
-  run.timings.total_s = Since(t_start);
+  run.timings.total_s = SecondsSince(t_start);
   return run;
 }
 

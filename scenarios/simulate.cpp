@@ -3,7 +3,6 @@
 #include <tbb/parallel_invoke.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,13 +19,13 @@
 #include "sim/motion/trajectory.h"
 #include "sim/render/exposure.h"
 #include "sim/render/renderer.h"
+#include "slam/common/stopwatch.h"
 #include "terrain/terrain.h"
 
 namespace regolith::scenarios {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+using Clock = SteadyClock;
 
 /// Ground truth at every IMU sample: the exact spline state and the simulated true biases.
 std::vector<sim::GroundTruthState> GroundTruthStates(const sim::Trajectory& trajectory,
@@ -102,11 +101,11 @@ void WriteFrame(int64_t t_ns, const sim::StereoPair& pair, const FrameSinks& sin
           sim::WriteDepthExr(sinks.depth_dir + "/" + std::to_string(t_ns) + ".exr", pair.left.depth);
         }
       });
-  time->write_s += Since(t0);
+  time->write_s += SecondsSince(t0);
   if (sinks.overlap) {
     t0 = Clock::now();
     sinks.overlap->AddFrame(t_ns, pair.T_world_left, pair.left.depth, pair.left.semantic);
-    time->overlap_s += Since(t0);
+    time->overlap_s += SecondsSince(t0);
   }
 }
 
@@ -135,7 +134,7 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
 
   auto t0 = Clock::now();
   const terrain::Terrain terrain = terrain::Generate(s.terrain);
-  time.terrain_s = Since(t0);
+  time.terrain_s = SecondsSince(t0);
 
   t0 = Clock::now();
   sim::PathConfig path = s.path;
@@ -145,11 +144,11 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   const int64_t end_ns = FrameTimeNs(s, frames - 1);
   std::vector<sim::ImuMeasurement> imu = sim::SimulateImu(trajectory, s.imu, s.seed);
   while (!imu.empty() && imu.back().t_ns > end_ns) imu.pop_back();
-  time.motion_s = Since(t0);
+  time.motion_s = SecondsSince(t0);
 
   t0 = Clock::now();
   const sim::StereoRenderer renderer(terrain, s.rig, s.render);
-  time.scene_s = Since(t0);
+  time.scene_s = SecondsSince(t0);
 
   t0 = Clock::now();
   sim::EurocWriter euroc(out_dir, s.rig, s.camera_rate_hz, s.imu);
@@ -176,7 +175,7 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
                              std::to_string(std::max(1LL, std::llround(s.camera_rate_hz))) + " is the camera rate " +
                              sim::FormatExact(s.camera_rate_hz) + " Hz rounded (ORB-SLAM3 reads an integer)");
   }
-  time.write_s += Since(t0);
+  time.write_s += SecondsSince(t0);
 
   sim::FrameOverlap overlap(s.rig.Camera(), options.overlap);
   FrameSinks sinks{&euroc, kitti.get(), options.write_depth ? depth_dir : "",
@@ -195,7 +194,7 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
     const sim::FrameExposure exposure = ExposureAround(trajectory, t_ns, auto_exposure.exposure_s());
     const sim::StereoPair pair = renderer.Render(body.T_world_body, exposure, lighting, k);
     auto_exposure.Update(pair.metered_exposure_s, 1.0 / s.camera_rate_hz);
-    time.render_s += Since(t0);
+    time.render_s += SecondsSince(t0);
     WriteFrame(s.start_epoch_ns + t_ns, pair, sinks, &time);
     frame_t_ns.push_back(s.start_epoch_ns + t_ns);
     frame_T_world_body.push_back(body.T_world_body);
@@ -210,19 +209,19 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   euroc.WriteGroundTruth(truth);
   euroc.WriteTimestamps(out_dir + "/timestamps.txt");
   sim::WriteTumTrajectory(out_dir + "/groundtruth.tum", frame_t_ns, frame_T_world_body);
-  time.write_s += Since(t0);
+  time.write_s += SecondsSince(t0);
 
   if (options.compute_overlap) {
     t0 = Clock::now();
     const std::vector<sim::FrameOverlapPair> pairs = overlap.ComputePairs();
     sim::WriteFrameOverlapCsv(out_dir + "/frame_overlap.csv", pairs);
     result.overlap_pairs = static_cast<int>(pairs.size());
-    time.overlap_s += Since(t0);
+    time.overlap_s += SecondsSince(t0);
   }
   result.frames = frames;
   result.imu_samples = static_cast<int>(imu.size());
   result.sequence_duration_s = end_ns * 1e-9;
-  time.total_s = Since(t_start);
+  time.total_s = SecondsSince(t_start);
   return result;
 }
 

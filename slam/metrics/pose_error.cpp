@@ -79,25 +79,40 @@ double AteRmse(const std::vector<Eigen::Isometry3d>& T_world_est,
   return std::sqrt(sum / p_est.size());
 }
 
+namespace {
+
+// Adds the squared error of the relative motion i -> j (est against gt) to r's sums.
+void AddRelativeError(const std::vector<Eigen::Isometry3d>& T_world_est, const std::vector<Eigen::Isometry3d>& T_world_gt,
+                      size_t i, size_t j, RpeResult* r) {
+  const Eigen::Isometry3d d_est = T_world_est[i].inverse() * T_world_est[j];
+  const Eigen::Isometry3d d_gt = T_world_gt[i].inverse() * T_world_gt[j];
+  const Eigen::Isometry3d e = d_gt.inverse() * d_est;
+  r->translation_rmse_m += e.translation().squaredNorm();
+  const double a = RotationAngle(e.rotation());
+  r->rotation_rmse_rad += a * a;
+  ++r->count;
+}
+
+// Sums of squares to root mean squares.
+RpeResult FinishRpe(RpeResult r) {
+  if (r.count > 0) {
+    r.translation_rmse_m = std::sqrt(r.translation_rmse_m / r.count);
+    r.rotation_rmse_rad = std::sqrt(r.rotation_rmse_rad / r.count);
+  }
+  return r;
+}
+
+}  // namespace
+
 RpeResult Rpe(const std::vector<Eigen::Isometry3d>& T_world_est,
               const std::vector<Eigen::Isometry3d>& T_world_gt, int delta) {
   CheckSameSize(T_world_est.size(), T_world_gt.size(), "Rpe");
   if (delta < 1) throw std::invalid_argument("Rpe: delta " + std::to_string(delta) + " must be >= 1");
   RpeResult r;
   for (size_t i = 0; i + delta < T_world_est.size(); ++i) {
-    const Eigen::Isometry3d d_est = T_world_est[i].inverse() * T_world_est[i + delta];
-    const Eigen::Isometry3d d_gt = T_world_gt[i].inverse() * T_world_gt[i + delta];
-    const Eigen::Isometry3d e = d_gt.inverse() * d_est;
-    r.translation_rmse_m += e.translation().squaredNorm();
-    const double a = RotationAngle(e.rotation());
-    r.rotation_rmse_rad += a * a;
-    ++r.count;
+    AddRelativeError(T_world_est, T_world_gt, i, i + delta, &r);
   }
-  if (r.count > 0) {
-    r.translation_rmse_m = std::sqrt(r.translation_rmse_m / r.count);
-    r.rotation_rmse_rad = std::sqrt(r.rotation_rmse_rad / r.count);
-  }
-  return r;
+  return FinishRpe(r);
 }
 
 RpeResult RpeOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
@@ -114,19 +129,9 @@ RpeResult RpeOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
     j = std::max(j, i);
     while (j < T_world_gt.size() && s[j] - s[i] < distance_m) ++j;
     if (j == T_world_gt.size()) break;
-    const Eigen::Isometry3d d_est = T_world_est[i].inverse() * T_world_est[j];
-    const Eigen::Isometry3d d_gt = T_world_gt[i].inverse() * T_world_gt[j];
-    const Eigen::Isometry3d e = d_gt.inverse() * d_est;
-    r.translation_rmse_m += e.translation().squaredNorm();
-    const double a = RotationAngle(e.rotation());
-    r.rotation_rmse_rad += a * a;
-    ++r.count;
+    AddRelativeError(T_world_est, T_world_gt, i, j, &r);
   }
-  if (r.count > 0) {
-    r.translation_rmse_m = std::sqrt(r.translation_rmse_m / r.count);
-    r.rotation_rmse_rad = std::sqrt(r.rotation_rmse_rad / r.count);
-  }
-  return r;
+  return FinishRpe(r);
 }
 
 Eigen::Isometry3d GravityAlignedFrame(const Eigen::Isometry3d& T_world_body) {

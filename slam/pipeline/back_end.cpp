@@ -1,20 +1,14 @@
 #include "slam/pipeline/back_end.h"
 
-#include <chrono>
 #include <cmath>
 #include <stdexcept>
+
+#include "slam/common/stopwatch.h"
 
 namespace regolith::slam {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-const PipelineConfig& Checked(const PipelineConfig& config) {
-  std::string why;
-  if (!config.IsValid(&why)) throw std::invalid_argument("slam config: " + why);
-  return config;
-}
+using Clock = SteadyClock;
 
 std::vector<Eigen::Vector3f> CloudPoints(const Cloud& cloud) {
   std::vector<Eigen::Vector3f> points;
@@ -35,7 +29,7 @@ std::string CheckMatch(const MatchResult& m) {
 }  // namespace
 
 BackEnd::BackEnd(const PipelineConfig& config, std::vector<std::unique_ptr<LoopMatcher>> matchers)
-    : config_(Checked(config)),
+    : config_(CheckedPipelineConfig(config)),
       candidate_queue_(config.candidates),
       matchers_(std::move(matchers)),
       graph_(config.graph) {}
@@ -50,14 +44,14 @@ void BackEnd::AddSubmap(const SubmapPtr& submap) {
   for (const auto& matcher : matchers_) {
     const auto t0 = Clock::now();
     matcher->OnSubmapClosed(*submap);
-    timings_.features_s[matcher->Modality()] += Since(t0);
+    timings_.features_s[matcher->Modality()] += SecondsSince(t0);
   }
   auto t0 = Clock::now();
   AddSubmapToGraph(*submap);
-  timings_.graph_s += Since(t0);
+  timings_.graph_s += SecondsSince(t0);
   t0 = Clock::now();
   QueueCandidates(*submap);
-  timings_.candidates_s += Since(t0);
+  timings_.candidates_s += SecondsSince(t0);
   ProcessCandidates();
 }
 
@@ -123,7 +117,7 @@ void BackEnd::MatchCandidate(const Candidate& candidate) {
     const UncertainPose prior{SubmapPose(query.id).inverse() * SubmapPose(match.id), candidate.T_query_match.cov};
     const auto t0 = Clock::now();
     MatchResult m = matcher->Match(query, match, prior);
-    timings_.match_s[matcher->Modality()] += Since(t0);
+    timings_.match_s[matcher->Modality()] += SecondsSince(t0);
     if (m.accepted) {
       const std::string invalid = CheckMatch(m);
       if (!invalid.empty()) {
@@ -154,7 +148,7 @@ void BackEnd::AddLoop(ConstraintRecord* r) {
                         ": pose graph did not converge: " + summary.reason);
   }
   for (const auto& s : submaps_) candidate_queue_.UpdatePose(s->id, graph_.Pose(s->id));
-  timings_.graph_s += Since(t0);
+  timings_.graph_s += SecondsSince(t0);
 }
 
 Eigen::Isometry3d BackEnd::SubmapPose(int id) const { return graph_.Pose(id); }

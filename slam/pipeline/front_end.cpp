@@ -1,19 +1,13 @@
 #include "slam/pipeline/front_end.h"
 
-#include <chrono>
 #include <stdexcept>
+
+#include "slam/common/stopwatch.h"
 
 namespace regolith::slam {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double Since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-const PipelineConfig& Checked(const PipelineConfig& config) {
-  std::string why;
-  if (!config.IsValid(&why)) throw std::invalid_argument("slam config: " + why);
-  return config;
-}
+using Clock = SteadyClock;
 
 // Empty when the frame fits the calibration, else why not (named by its time).
 std::string CheckFrame(const StereoFrame& frame, const StereoCalibration& calib) {
@@ -33,7 +27,7 @@ std::string CheckFrame(const StereoFrame& frame, const StereoCalibration& calib)
 }  // namespace
 
 FrontEnd::FrontEnd(const PipelineConfig& config, const StereoCalibration& calib, std::unique_ptr<Odometry> odometry)
-    : config_(Checked(config)),
+    : config_(CheckedPipelineConfig(config)),
       calib_(calib),
       odometry_(std::move(odometry)),
       submap_builder_(config.submap, calib) {
@@ -49,17 +43,17 @@ FrameResult FrontEnd::ProcessStereoFrame(const StereoFrame& frame, SubmapPtr* cl
   if (!result.reason.empty()) return result;
   auto t0 = Clock::now();
   result.odometry = odometry_->ProcessFrame(frame);
-  timings_.odometry_s += Since(t0);
+  timings_.odometry_s += SecondsSince(t0);
   if (!result.odometry.valid) {
     result.reason = "odometry: " + result.odometry.reason;
     return result;
   }
   t0 = Clock::now();
   const DepthFrame depth = ComputeDepthFrame(frame, calib_, config_.depth);
-  timings_.depth_s += Since(t0);
+  timings_.depth_s += SecondsSince(t0);
   t0 = Clock::now();
   const SubmapFrameResult built = submap_builder_.AddFrame(depth, result.odometry, *odometry_);
-  timings_.submap_s += Since(t0);
+  timings_.submap_s += SecondsSince(t0);
   result.accepted = built.accepted;
   result.reason = built.reason;
   result.new_submap = built.new_submap;

@@ -1,5 +1,6 @@
 #pragma once
 // Every stage's config, nested (DESIGN.md §3). The values in effect go into every output.
+#include <stdexcept>
 #include <string>
 
 #include "slam/backend/pose_graph.h"
@@ -46,5 +47,12 @@ struct PipelineConfig {
   }
   bool IsValid(std::string* why) const { return config::Validate(*this, why) && match3d.IsValid(why); }
 };
+
+/// `config` itself when valid; otherwise throws std::invalid_argument("slam config: <why>").
+inline const PipelineConfig& CheckedPipelineConfig(const PipelineConfig& config) {
+  std::string why;
+  if (!config.IsValid(&why)) throw std::invalid_argument("slam config: " + why);
+  return config;
+}
 
 }  // namespace regolith::slam

@@ -8,3 +8,7 @@ if(REGOLITH_BUILD_BENCHMARKS)
   regolith_target_defaults(bench_match3d)
   target_compile_definitions(bench_match3d PRIVATE REGOLITH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# `regolith run` on the quick form of every paper scenario, one CTest test per scenario (they
+# run in parallel under ctest -j2).
+add_subdirectory(run_quick)

@@ -63,8 +63,8 @@ struct Match3dConfig {
   double max_fitness_m = 0.05;         ///< mean point-to-plane residual of the overlap, at most [m]
   double overlap_dist_m = 0.1;         ///< a point overlaps when its neighbour is this close [m]
   double min_overlap = 0.3;            ///< overlapping fraction of the smaller cloud, at least [-]
-  double cov_floor_rad = 0.005;        ///< σ added to the ICP covariance's rotation [rad]
-  double cov_floor_m = 0.01;           ///< σ added to the ICP covariance's translation [m]
+  double cov_floor_rad = config::DegToRad(0.5);  ///< σ added to the ICP covariance's rotation [rad]
+  double cov_floor_m = 0.1;            ///< σ added to the ICP covariance's translation [m]: the measured error of accepted quick-form loops, 0.11–0.17 m
   int seed = 7;                        ///< seed of FLANN's randomized trees [-]
   template <class V>
   void VisitFields(V& v) {

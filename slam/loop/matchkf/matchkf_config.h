@@ -1,5 +1,9 @@
 #pragma once
-// Every threshold of the keyframe matcher (paper §IV-B, issue 8), with the paper's defaults.
+// Every threshold of the keyframe matcher (paper §IV-B, issue 8). Defaults are the paper's except
+// steps 1–2, which are off by default (window_keyframes 1, global_ratio 0) by measurement: on the
+// quick lab and lab_long runs the paper's window (3 keyframes, 0.6) and global ratio (0.6) rejected
+// 1 of 2 and 1 of 4 revisits that steps 3–7 accept correctly, and no wrong one (precision was 1.0
+// without them). For the paper's behaviour set window_keyframes: 3, global_ratio: 0.6.
 #include <cmath>
 #include <string>
 
@@ -9,8 +13,8 @@ namespace regolith::slam {
 
 struct MatchKfConfig {
   double window_ratio = 0.6;             ///< step 1: window scores must exceed this share of the best [-]
-  int window_keyframes = 3;              ///< step 1: window around the best keyframe [keyframes]
-  double global_ratio = 0.6;             ///< step 2: accept s > ratio·(s_max − s_min) + s_min [-]
+  int window_keyframes = 1;              ///< step 1: window around the best keyframe [keyframes]
+  double global_ratio = 0.0;             ///< step 2: accept s > ratio·(s_max − s_min) + s_min [-]
   int max_hamming = 50;                  ///< step 3: ORB match distance cap [bits]
   double nn_ratio = 0.75;                ///< step 3: best/second-best distance ratio, 1 = off (ORB-SLAM SearchByBoW) [-]
   int direct_index_level = 2;            ///< step 3: vocabulary level of the direct index (0 = root) [level]

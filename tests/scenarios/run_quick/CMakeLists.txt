@@ -1,0 +1,1 @@
+regolith_test(test_run_quick LABEL scenario DEPS regolith_scenarios)

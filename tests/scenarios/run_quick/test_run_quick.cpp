@@ -1,0 +1,44 @@
+// `regolith run` on the quick (CI) form of every shipped paper scenario: simulated in memory,
+// one front end, all four strategies, evaluated against the exact ground truth, and the
+// scenario's own `expect:` block must hold (precision, recall floor, RMSE with loops below
+// odometry-only). The paper-style table is printed for the log.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "scenarios/expect.h"
+#include "scenarios/run_report.h"
+#include "scenarios/scenario_yaml.h"
+
+namespace regolith::scenarios {
+namespace {
+
+class RunQuick : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RunQuick, MeetsItsExpectBlock) {
+  const std::string file = std::string(REGOLITH_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml";
+  const Scenario s = LoadScenario(file, {/*quick=*/true, -1});
+  ASSERT_TRUE(s.expect && s.expect.IsMap()) << GetParam() << " ships without an expect: block";
+  const SlamSettings settings = ScenarioSlamSettings(s, "simulated");
+  const std::vector<slam::MatchingStrategy> all = {slam::MatchingStrategy::kNone, slam::MatchingStrategy::k3d,
+                                                   slam::MatchingStrategy::kKf, slam::MatchingStrategy::kBoth};
+  const ScenarioRunResult run = RunScenario(s, settings, all);
+  slam::LoopTruthConfig truth;
+  truth.min_separation = settings.pipeline.candidates.min_separation;
+  const RunEvaluation evaluation = EvaluateRun(run, truth);
+  const ExpectResult expect = CheckExpectations(s, evaluation);
+  const nlohmann::json report = RunReportJson(s, run, evaluation, expect, "test");
+  std::printf("[ measured ] %s (quick), %d frames, %zu submaps, %d pairs should match\n%s\n%s", GetParam().c_str(),
+              run.frames, run.submaps.size(), report["loop_truth"]["should_match_pairs"].get<int>(),
+              PaperTableMarkdown(report).c_str(), LoopTableMarkdown(report).c_str());
+  EXPECT_GT(report["loop_truth"]["should_match_pairs"].get<int>(), 0)
+      << GetParam() << ": the quick form must contain a real revisit";
+  EXPECT_FALSE(expect.checks.empty()) << GetParam() << ": nothing was checked";
+  for (const auto& c : expect.checks) EXPECT_TRUE(c.passed) << GetParam() << ": " << c.message;
+  for (const auto& st : evaluation.strategies) EXPECT_TRUE(st.unavailable.empty()) << st.strategy << ": " << st.unavailable;
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, RunQuick, ::testing::Values("lab", "lab_long", "lab_corridor", "etna"));
+
+}  // namespace
+}  // namespace regolith::scenarios
