@@ -106,7 +106,68 @@ std::vector<Case> CasesOf(const StrategyMetrics& m, const std::vector<slam::Pair
   return cases;
 }
 
+const slam::Keyframe* FindKeyframe(const slam::Submap& s, int id) {
+  for (const auto& kf : s.keyframes) {
+    if (kf.id == id) return &kf;
+  }
+  return nullptr;
+}
+
+// The stored keyframe image (grey) as BGR.
+cv::Mat ColourImage(const slam::Keyframe& kf) {
+  cv::Mat bgr;
+  cv::cvtColor(kf.image, bgr, cv::COLOR_GRAY2BGR);
+  return bgr;
+}
+
+void DrawMatches(const slam::Keyframe& q, const slam::Keyframe& m, const slam::KeyframeEvidence& evidence,
+                 bool correct, const std::string& path) {
+  const cv::Mat left = ColourImage(q), right = ColourImage(m);
+  cv::Mat canvas(std::max(left.rows, right.rows), left.cols + right.cols, CV_8UC3, cv::Scalar::all(0));
+  left.copyTo(canvas(cv::Rect(0, 0, left.cols, left.rows)));
+  right.copyTo(canvas(cv::Rect(left.cols, 0, right.cols, right.rows)));
+  const cv::Scalar colour = correct ? cv::Scalar(60, 200, 60) : cv::Scalar(40, 40, 230);
+  for (const auto& [iq, im] : evidence.features) {
+    if (iq < 0 || im < 0 || iq >= static_cast<int>(q.keypoints.size()) || im >= static_cast<int>(m.keypoints.size())) {
+      continue;
+    }
+    const cv::Point2f a = q.keypoints[static_cast<size_t>(iq)].pt * static_cast<float>(q.image_scale);
+    const cv::Point2f b = m.keypoints[static_cast<size_t>(im)].pt * static_cast<float>(m.image_scale) +
+                          cv::Point2f(static_cast<float>(left.cols), 0.0f);
+    cv::line(canvas, a, b, colour, 1, cv::LINE_AA);
+    cv::circle(canvas, a, 2, colour, 1, cv::LINE_AA);
+    cv::circle(canvas, b, 2, colour, 1, cv::LINE_AA);
+  }
+  const std::string label = "kf " + std::to_string(q.id) + " (submap " + std::to_string(q.submap_id) + ")  <->  kf " +
+                            std::to_string(m.id) + " (submap " + std::to_string(m.submap_id) + "), " +
+                            std::to_string(evidence.features.size()) + " inliers";
+  cv::putText(canvas, label, {6, 16}, cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  if (!cv::imwrite(path, canvas)) throw std::runtime_error(path + ": cannot write");
+}
+
 }  // namespace
+
+std::vector<std::string> WriteKeyframeMatchImages(const ScenarioRunResult& run, const RunEvaluation& e,
+                                                  const std::string& dir) {
+  std::vector<std::string> written;
+  for (size_t k = 0; k < run.strategies.size() && k < e.strategies.size(); ++k) {
+    const StrategyRun& s = run.strategies[k];
+    if (!s.back_end) continue;
+    const auto& records = s.back_end->constraints();
+    for (size_t i = 0; i < records.size(); ++i) {
+      const auto& r = records[i];
+      if (!r.accepted || r.modality != "kf") continue;
+      const slam::Keyframe* q = FindKeyframe(*run.submaps.at(r.query_id), r.evidence.query_keyframe_id);
+      const slam::Keyframe* m = FindKeyframe(*run.submaps.at(r.match_id), r.evidence.match_keyframe_id);
+      if (!q || !m || q->image.empty() || m->image.empty()) continue;
+      if (written.empty()) std::filesystem::create_directories(dir);
+      const std::string name = s.name + "_q" + std::to_string(r.query_id) + "_m" + std::to_string(r.match_id) + ".png";
+      DrawMatches(*q, *m, r.evidence, e.strategies[k].constraint_correct.at(i), dir + "/" + name);
+      written.push_back(name);
+    }
+  }
+  return written;
+}
 
 int WriteFailureCases(const ScenarioRunResult& run, const RunEvaluation& e, const std::string& dir) {
   std::filesystem::create_directories(dir);

@@ -103,6 +103,14 @@ void WriteReportMarkdown(const Json& report, const std::string& out_dir) {
     any = true;
   }
   if (!any) md << "No figures (tools/plot_report.py did not run; see the command's output).\n";
+  if (report.contains("match_images") && !report["match_images"].empty()) {
+    md << "\n## Keyframe matches\n\nEvery accepted KF constraint: query keyframe left, match keyframe right, its inlier "
+          "features joined (green: the constraint is correct, red: false).\n\n";
+    for (const auto& name : report["match_images"]) {
+      const std::string file = "matches/" + name.get<std::string>();
+      md << "![" << name.get<std::string>() << "](" << file << ")\n\n";
+    }
+  }
   if (std::filesystem::exists(out_dir + "/failures")) md << "\nFailure cases: [failures/](failures/)\n";
 }
 

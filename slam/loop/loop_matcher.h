@@ -5,6 +5,8 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "slam/common/se3.h"
 #include "slam/loop/candidates.h"
@@ -17,6 +19,14 @@ enum class MatchingStrategy { kNone, k3d, kKf, kBoth };
 MatchingStrategy ParseMatchingStrategy(const std::string& name);
 std::string ToString(MatchingStrategy strategy);
 
+/// What a keyframe ("kf") constraint rests on, for match images (paper Fig. 1): the two
+/// keyframes and the feature pairs that passed RANSAC and the depth check.
+struct KeyframeEvidence {
+  int query_keyframe_id = -1;  ///< Keyframe::id in the newer submap
+  int match_keyframe_id = -1;  ///< Keyframe::id in the older submap
+  std::vector<std::pair<int, int>> features;  ///< (query keypoint index, match keypoint index)
+};
+
 /// Outcome of one matcher on one candidate pair.
 struct MatchResult {
   bool accepted = false;
@@ -28,6 +38,7 @@ struct MatchResult {
   /// Must be set when accepted: the NaN default makes a forgotten covariance a rejection.
   Matrix6d cov = Matrix6d::Constant(std::numeric_limits<double>::quiet_NaN());
   double score = 0.0;        ///< matcher-specific quality (fitness, inlier ratio) [-]
+  KeyframeEvidence evidence; ///< set by the kf matcher when accepted
 };
 
 class LoopMatcher {

@@ -133,6 +133,7 @@ void BackEnd::MatchCandidate(const Candidate& candidate) {
     r.T_query_match = m.T_query_match;
     r.cov = m.cov;
     r.score = m.score;
+    r.evidence = m.evidence;
     // Under `both`, each modality that accepts adds its own edge: two independent measurements.
     if (m.accepted) AddLoop(&r);
     constraints_.push_back(r);

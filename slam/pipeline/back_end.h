@@ -30,6 +30,7 @@ struct ConstraintRecord {
   UncertainPose prior;
   double score = 0.0;        ///< matcher-specific quality [-]
   int edge_id = -1;          ///< pose-graph edge when accepted
+  KeyframeEvidence evidence; ///< kf constraints: the keyframes and inlier features
 };
 
 struct TimedPose {

@@ -70,7 +70,8 @@ int Run(const RunArgs& args) {
   const scenarios::ExpectResult expect = scenarios::CheckExpectations(s, evaluation);
   scenarios::WriteRunOutputs(s, run, args.out);
   scenarios::WriteFailureCases(run, evaluation, args.out + "/failures");
-  const nlohmann::json report = scenarios::RunReportJson(s, run, evaluation, expect, SoftwareVersion());
+  nlohmann::json report = scenarios::RunReportJson(s, run, evaluation, expect, SoftwareVersion());
+  report["match_images"] = scenarios::WriteKeyframeMatchImages(run, evaluation, args.out + "/matches");
   scenarios::WriteReportJson(report, args.out);
   RunPlotScript(args.out);
   scenarios::WriteReportMarkdown(report, args.out);

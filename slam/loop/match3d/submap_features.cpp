@@ -3,6 +3,7 @@
 #include <pcl/features/board.h>
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/features/shot_omp.h>
+#include <pcl/console/print.h>
 #include <pcl/filters/voxel_grid.h>
 
 #include <cmath>
@@ -54,9 +55,24 @@ std::vector<int> DetectKeypoints(const SubmapFeatures& f, const Match3dFeatureCo
   return kept;
 }
 
+// Silences PCL's console while alive. BOARD and CSHOT print one line per keypoint without a valid
+// frame or with NaN normals nearby; those keypoints get NaN descriptors, which KeepFinite drops
+// and the submap's feature counts report.
+class QuietPcl {
+ public:
+  QuietPcl() : level_(pcl::console::getVerbosityLevel()) { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); }
+  ~QuietPcl() { pcl::console::setVerbosityLevel(level_); }
+  QuietPcl(const QuietPcl&) = delete;
+  QuietPcl& operator=(const QuietPcl&) = delete;
+
+ private:
+  pcl::console::VERBOSITY_LEVEL level_;
+};
+
 // BOARD frames and CSHOT descriptors (in those frames) of `keypoints` over the whole cloud.
 void Describe(const Cloud::Ptr& keypoints, SubmapFeatures& f, const Match3dFeatureConfig& config,
               pcl::PointCloud<pcl::ReferenceFrame>::Ptr& lrfs, pcl::PointCloud<pcl::SHOT1344>& shot) {
+  const QuietPcl quiet;
   pcl::BOARDLocalReferenceFrameEstimation<pcl::PointXYZRGB, pcl::Normal, pcl::ReferenceFrame> board;
   board.setInputCloud(keypoints);
   board.setSearchSurface(f.cloud);

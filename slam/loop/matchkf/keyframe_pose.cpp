@@ -159,6 +159,7 @@ KeyframePoseResult EstimateKeyframePose(const std::vector<Correspondence>& pairs
     return out;
   }
   out.accepted = true;
+  out.coherent_pairs = coherent;
   out.T_k1_k0 = refined.T_k1_k0;
   out.cov = refined.cov;
   return out;

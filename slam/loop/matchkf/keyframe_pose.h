@@ -48,6 +48,7 @@ struct KeyframePoseResult {
   int matches = 0;   ///< pairs with depth in both [-]
   int inliers = 0;   ///< RANSAC inliers [-]
   int coherent = 0;  ///< inliers passing the depth check [-]
+  std::vector<int> coherent_pairs;  ///< indices into the pairs of those inliers
 };
 KeyframePoseResult EstimateKeyframePose(const std::vector<Correspondence>& pairs, const Eigen::Matrix3d& K,
                                         const MatchKfConfig& config);

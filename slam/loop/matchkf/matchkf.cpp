@@ -95,6 +95,9 @@ MatchResult KfMatcher::VerifyPair(const Submap& query, const Submap& match, cons
   r.T_query_match = s1_s0.T;
   r.cov = s1_s0.cov;
   r.score = static_cast<double>(pose.coherent) / pose.matches;
+  r.evidence.query_keyframe_id = k1.id;
+  r.evidence.match_keyframe_id = k0.id;
+  for (int i : pose.coherent_pairs) r.evidence.features.emplace_back(pairs[i].feature_k1, pairs[i].feature_k0);
   return r;
 }
 
