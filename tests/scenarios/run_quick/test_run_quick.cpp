@@ -38,7 +38,8 @@ TEST_P(RunQuick, MeetsItsExpectBlock) {
   for (const auto& st : evaluation.strategies) EXPECT_TRUE(st.unavailable.empty()) << st.strategy << ": " << st.unavailable;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenarios, RunQuick, ::testing::Values("lab", "lab_long", "lab_corridor", "etna"));
+INSTANTIATE_TEST_SUITE_P(Scenarios, RunQuick, ::testing::Values("lab", "lab_long", "lab_corridor", "etna"),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
 
 }  // namespace
 }  // namespace regolith::scenarios
