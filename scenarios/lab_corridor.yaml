@@ -36,6 +36,6 @@ quick:
   # CI thresholds (tests/scenarios/run_quick), measured 2026-12-16 with `regolith run --quick`:
   # both recall 0.60 (3d 0.20, kf 0.60), RMSE pos none 0.047 / both 0.032 m; precision 1.00 for every modality.
   expect:
-    3d: {loop_precision: 1.0}
-    kf: {loop_precision: 1.0}
+    3d: {loop_precision: 1.0, loop_recall_min: 0.15}
+    kf: {loop_precision: 1.0, loop_recall_min: 0.4}
     both: {loop_precision: 1.0, loop_recall_min: 0.4, rmse_pos_below: none}
