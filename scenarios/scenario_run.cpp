@@ -70,12 +70,13 @@ ScenarioRunResult RunScenario(const Scenario& s, const SlamSettings& settings,
   run.settings = settings;
   auto t0 = Clock::now();
   const terrain::Terrain terrain = terrain::Generate(s.terrain);
-  const sim::Trajectory trajectory(s.path, terrain.height);
+  const sim::Trajectory trajectory(ScenarioPath(s), terrain.height);
   const int frames = FrameCount(s, trajectory.duration_s(), 0);
   const int64_t end_ns = FrameTimeNs(s, frames - 1);
   std::vector<sim::ImuMeasurement> imu = sim::SimulateImu(trajectory, s.imu, s.seed);
   while (!imu.empty() && imu.back().t_ns > end_ns) imu.pop_back();
   const sim::StereoRenderer renderer(terrain, s.rig, s.render);
+  FrameSource frame_source(s, trajectory, renderer);
   const slam::io::StereoRectifier rectifier = ToRectifier(s.rig);
   run.timings.simulate_s += SecondsSince(t0);
 
@@ -96,7 +97,7 @@ ScenarioRunResult RunScenario(const Scenario& s, const SlamSettings& settings,
     const int64_t t_ns = s.start_epoch_ns + t_seq_ns;
     t0 = Clock::now();
     const Eigen::Isometry3d T_world_body = trajectory.At(t_seq_ns).T_world_body;
-    const sim::StereoPair pair = renderer.Render(T_world_body, s.LightingAt(t_seq_ns * 1e-9), k);
+    const sim::StereoPair pair = frame_source.Render(k, t_seq_ns);
     const slam::StereoFrame frame = ToStereoFrame(t_ns, pair, rectifier);
     run.timings.simulate_s += SecondsSince(t0);
     run.ground_truth.push_back({t_ns, T_world_body});

@@ -59,6 +59,35 @@ sim::FrameExposure ExposureAround(const sim::Trajectory& trajectory, int64_t t_n
   return e;
 }
 
+}  // namespace
+
+sim::PathConfig ScenarioPath(const Scenario& scenario) {
+  sim::PathConfig path = scenario.path;
+  path.vibration.seed = scenario.seed;  // the ride vibration's phases come from the scenario seed
+  return path;
+}
+
+FrameSource::FrameSource(const Scenario& scenario, const sim::Trajectory& trajectory,
+                         const sim::StereoRenderer& renderer)
+    : scenario_(scenario),
+      trajectory_(trajectory),
+      renderer_(renderer),
+      auto_exposure_(scenario.render.sensor.exposure_time_constant_s) {}
+
+sim::StereoPair FrameSource::Render(int k, int64_t t_ns) {
+  const Eigen::Isometry3d T_world_body = trajectory_.At(t_ns).T_world_body;
+  const sim::Lighting lighting = scenario_.LightingAt(t_ns * 1e-9);
+  if (auto_exposure_.exposure_s() <= 0.0) {  // the camera ran before the sequence: settled AE
+    auto_exposure_.Update(renderer_.Render(T_world_body, lighting, k).metered_exposure_s, 0.0);
+  }
+  const sim::FrameExposure exposure = ExposureAround(trajectory_, t_ns, auto_exposure_.exposure_s());
+  sim::StereoPair pair = renderer_.Render(T_world_body, exposure, lighting, k);
+  auto_exposure_.Update(pair.metered_exposure_s, 1.0 / scenario_.camera_rate_hz);
+  return pair;
+}
+
+namespace {
+
 /// Every file and folder SimulateToDataset writes at the top of `out_dir`.
 constexpr const char* kDatasetEntries[] = {
     "mav0", "kitti", "depth", "frame_overlap.csv", "groundtruth.tum", "timestamps.txt",
@@ -137,9 +166,7 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   time.terrain_s = SecondsSince(t0);
 
   t0 = Clock::now();
-  sim::PathConfig path = s.path;
-  path.vibration.seed = s.seed;  // the ride vibration's phases come from the scenario seed
-  const sim::Trajectory trajectory(path, terrain.height);
+  const sim::Trajectory trajectory(ScenarioPath(s), terrain.height);
   const int frames = FrameCount(s, trajectory.duration_s(), options.max_frames);
   const int64_t end_ns = FrameTimeNs(s, frames - 1);
   std::vector<sim::ImuMeasurement> imu = sim::SimulateImu(trajectory, s.imu, s.seed);
@@ -182,18 +209,12 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
                    options.compute_overlap ? &overlap : nullptr};
   std::vector<int64_t> frame_t_ns;
   std::vector<Eigen::Isometry3d> frame_T_world_body;
-  sim::AutoExposure auto_exposure(s.render.sensor.exposure_time_constant_s);
+  FrameSource frame_source(s, trajectory, renderer);
   for (int k = 0; k < frames; ++k) {
     const int64_t t_ns = FrameTimeNs(s, k);
     const sim::BodyState body = trajectory.At(t_ns);
-    const sim::Lighting lighting = s.LightingAt(t_ns * 1e-9);
     t0 = Clock::now();
-    if (auto_exposure.exposure_s() <= 0.0) {  // the camera ran before the sequence: settled AE
-      auto_exposure.Update(renderer.Render(body.T_world_body, lighting, k).metered_exposure_s, 0.0);
-    }
-    const sim::FrameExposure exposure = ExposureAround(trajectory, t_ns, auto_exposure.exposure_s());
-    const sim::StereoPair pair = renderer.Render(body.T_world_body, exposure, lighting, k);
-    auto_exposure.Update(pair.metered_exposure_s, 1.0 / s.camera_rate_hz);
+    const sim::StereoPair pair = frame_source.Render(k, t_ns);
     time.render_s += SecondsSince(t0);
     WriteFrame(s.start_epoch_ns + t_ns, pair, sinks, &time);
     frame_t_ns.push_back(s.start_epoch_ns + t_ns);

@@ -9,6 +9,9 @@
 
 #include "scenarios/scenario.h"
 #include "sim/export/frame_overlap.h"
+#include "sim/motion/trajectory.h"
+#include "sim/render/exposure.h"
+#include "sim/render/renderer.h"
 
 namespace regolith::scenarios {
 
@@ -46,6 +49,27 @@ struct SimulateResult {
 int FrameCount(const Scenario& scenario, double path_duration_s, int extra_max_frames);
 /// Timestamp of camera frame k [ns].
 int64_t FrameTimeNs(const Scenario& scenario, int k);
+
+/// The scenario's path with the ride vibration seeded from the scenario seed. Every consumer of
+/// a scenario's motion (`regolith simulate`, `regolith run`) builds its trajectory from this.
+sim::PathConfig ScenarioPath(const Scenario& scenario);
+
+/// Renders a scenario's camera frames in order, as the camera would: auto exposure settled on
+/// the first frame and updated frame to frame, each frame integrated over its exposure (motion
+/// blur). The one rendering path of `regolith simulate` (to files) and `regolith run` (in
+/// memory), so that both see identical images.
+class FrameSource {
+ public:
+  FrameSource(const Scenario& scenario, const sim::Trajectory& trajectory, const sim::StereoRenderer& renderer);
+  /// Frame k (k = 0, 1, ... in order) at sequence time t_ns, under the lighting of that time.
+  sim::StereoPair Render(int k, int64_t t_ns);
+
+ private:
+  const Scenario& scenario_;
+  const sim::Trajectory& trajectory_;
+  const sim::StereoRenderer& renderer_;
+  sim::AutoExposure auto_exposure_;
+};
 
 /// Simulates `scenario` into `out_dir`; `progress(done, total)` is called after every frame.
 /// What an earlier run wrote there (mav0/, kitti/, depth/ and the top-level dataset files) is
