@@ -28,7 +28,7 @@ quick:
       - waypoints: [[1.5, -1.5], [1.5, 1.5], [-1.5, 1.5], [-1.5, -1.2]]
       - revisit: {segment: 1, lateral_offset_m: 0.2}
   # CI thresholds (tests/scenarios/run_quick), measured 2026-12-16 with `regolith run --quick`:
-  # both recall 1.00 (3d 0.50, kf 1.00), RMSE pos none 0.035 / both 0.030 m; precision 1.00 for every modality.
+  # both recall 1.00 (3d 0.50, kf 1.00), RMSE pos none 0.036 / both 0.028 m; precision 1.00 for every modality.
   expect:
     3d: {loop_precision: 1.0, loop_recall_min: 0.5}
     kf: {loop_precision: 1.0, loop_recall_min: 0.5}

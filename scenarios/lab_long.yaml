@@ -32,7 +32,7 @@ quick:
       - figure_eight: {center: [0, 0], radius_m: 1}
       - revisit: {segment: 1, lateral_offset_m: -0.2}
   # CI thresholds (tests/scenarios/run_quick), measured 2026-12-16 with `regolith run --quick`:
-  # both recall 0.31 (3d 0.12, kf 0.25), RMSE pos none 0.037 / both 0.026 m; precision 1.00 for every modality.
+  # both recall 0.31 (3d 0.12, kf 0.25), RMSE pos none 0.037 / both 0.027 m; precision 1.00 for every modality.
   expect:
     3d: {loop_precision: 1.0, loop_recall_min: 0.1}
     kf: {loop_precision: 1.0, loop_recall_min: 0.2}
