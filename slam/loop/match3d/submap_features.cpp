@@ -1,11 +1,12 @@
 #include "slam/loop/match3d/submap_features.h"
 
+#include <pcl/console/print.h>
 #include <pcl/features/board.h>
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/features/shot_omp.h>
-#include <pcl/console/print.h>
 #include <pcl/filters/voxel_grid.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "slam/loop/match3d/keypoints.h"
@@ -20,25 +21,33 @@ Cloud::Ptr Downsample(const Cloud& cloud, double leaf_m) {
   for (const auto& p : cloud.points) {
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(p);
   }
+  finite->is_dense = false;
   if (leaf_m <= 0.0 || finite->empty()) return finite;
   Cloud::Ptr out(new Cloud);
   pcl::VoxelGrid<pcl::PointXYZRGB> grid;
   grid.setInputCloud(finite);
   grid.setLeafSize(leaf_m, leaf_m, leaf_m);
   grid.filter(*out);
+  // PCL 1.13's SHOTColorEstimation::RGB2CIELAB indexes its 4000-entry XYZ→Lab table with
+  // int(Y·4000), which is 4000 for pure white: one past the end. Clamp the grey to 254.
+  for (auto& p : out->points) p.r = std::min<uint8_t>(p.r, 254), p.g = std::min<uint8_t>(p.g, 254), p.b = std::min<uint8_t>(p.b, 254);
+  // Not dense: PCL then checks every point for finiteness before it searches around it (a
+  // dense cloud skips that check, and a NaN reaching KdTreeFLANN aborts the process).
+  out->is_dense = false;
   return out;
 }
 
 // Normals oriented up (towards a far point above the gravity-aligned submap frame), so that
 // both submaps of a pair agree on the side of the surface; curvature = λ0/(λ0+λ1+λ2).
 template <class PointT>
-pcl::PointCloud<pcl::Normal>::Ptr Normals(const typename pcl::PointCloud<PointT>::Ptr& cloud, double radius_m) {
+pcl::PointCloud<pcl::Normal>::Ptr Normals(const typename pcl::PointCloud<PointT>::Ptr& cloud, double radius_m,
+                                          unsigned threads = 0) {
   pcl::PointCloud<pcl::Normal>::Ptr normals(new pcl::PointCloud<pcl::Normal>);
   pcl::NormalEstimationOMP<PointT, pcl::Normal> ne;
   ne.setInputCloud(cloud);
   ne.setRadiusSearch(radius_m);
   ne.setViewPoint(0.0f, 0.0f, 1000.0f);
-  ne.setNumberOfThreads(0);
+  ne.setNumberOfThreads(threads);  // 0 = all cores
   ne.compute(*normals);
   return normals;
 }
@@ -121,10 +130,17 @@ void KeepFinite(const Cloud& detected, const pcl::PointCloud<pcl::ReferenceFrame
 // The ICP copy: a coarser voxel of the feature cloud with its own normals.
 pcl::PointCloud<pcl::PointNormal>::Ptr IcpCloud(const Cloud& cloud, const Match3dConfig& config) {
   pcl::PointCloud<pcl::PointXYZ>::Ptr xyz(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const auto& p : Downsample(cloud, config.icp_voxel_m)->points) xyz->emplace_back(p.x, p.y, p.z);
+  for (const auto& p : Downsample(cloud, config.icp_voxel_m)->points) {
+    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) xyz->emplace_back(p.x, p.y, p.z);
+  }
+  xyz->is_dense = false;
   pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
   if (xyz->empty()) return out;
-  const auto normals = Normals<pcl::PointXYZ>(xyz, std::max(config.features.normal_radius_m, 2.5 * config.icp_voxel_m));
+  // One thread: a clean CI run once aborted on a NaN query point inside this (OpenMP) normal
+  // estimation although every input point is finite; not reproduced since (issue 7). The ICP
+  // cloud is coarse (a few thousand points), so one thread costs little.
+  const auto normals =
+      Normals<pcl::PointXYZ>(xyz, std::max(config.features.normal_radius_m, 2.5 * config.icp_voxel_m), 1);
   for (size_t i = 0; i < xyz->size(); ++i) {
     pcl::PointNormal p;
     p.x = (*xyz)[i].x, p.y = (*xyz)[i].y, p.z = (*xyz)[i].z;
@@ -152,6 +168,7 @@ void KeepPointsWithNormals(SubmapFeatures& f) {
     cloud->push_back((*f.cloud)[i]);
     normals->push_back(n);
   }
+  cloud->is_dense = false;
   f.cloud = cloud;
   f.normals = normals;
 }
