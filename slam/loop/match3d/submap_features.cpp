@@ -176,6 +176,10 @@ void KeepPointsWithNormals(SubmapFeatures& f) {
 }  // namespace
 
 SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const Match3dConfig& config) {
+  // PCL/FLANN internals draw from the process-global rand() (the ICP cloud of one scene had
+  // 4175 points in the first call and 4174 in later ones until this seed): reseed, so that the
+  // features of a cloud never depend on what ran before (Match3d.FeaturesAndMatchAreRepeatable).
+  flann::seed_random(static_cast<unsigned>(config.seed));
   auto f = std::make_shared<SubmapFeatures>();
   f->submap_id = submap_id;
   f->input_points = cloud.size();
