@@ -64,6 +64,42 @@ TEST(KfMatcher, RecoversTheInducedSubmapTransformWithAPositiveDefiniteCovariance
   EXPECT_EQ(matcher.global_threshold().count(), 3) << "one evaluation per keyframe of the newer submap";
 }
 
+// The evidence behind an accepted constraint (what `regolith run` draws as match images): the
+// query keyframe of the newer submap, the match keyframe of the older one, and inlier pairs
+// (query feature, match feature) that agree with the accepted pose: the match feature's 3D
+// point, moved into the query keyframe by T_k1_k0 = T_s1_k1⁻¹ · T_s1_s0 · T_s0_k0, lands on
+// the query feature.
+TEST(KfMatcher, EvidenceNamesBothKeyframesAndInliersThatReproject) {
+  const TwoSubmaps s = MakeSubmaps(0.0);
+  KfMatcher matcher(MatchKfConfig{}, PlaneCache());
+  const MatchResult r = RunMatch(s, &matcher);
+  ASSERT_TRUE(r.accepted) << r.reason;
+  auto find = [](const Submap& submap, int id) -> const Keyframe* {
+    for (const auto& kf : submap.keyframes)
+      if (kf.id == id) return &kf;
+    return nullptr;
+  };
+  const Keyframe* k1 = find(s.newer, r.evidence.query_keyframe_id);
+  const Keyframe* k0 = find(s.older, r.evidence.match_keyframe_id);
+  ASSERT_NE(k1, nullptr) << "query keyframe " << r.evidence.query_keyframe_id << " is not in the newer submap";
+  ASSERT_NE(k0, nullptr) << "match keyframe " << r.evidence.match_keyframe_id << " is not in the older submap";
+  ASSERT_GE(r.evidence.features.size(), 4u);
+  const Eigen::Isometry3d T_k1_k0 = k1->T_submap_kf.inverse() * r.T_query_match * k0->T_submap_kf;
+  int close = 0;
+  for (const auto& [i1, i0] : r.evidence.features) {
+    ASSERT_GE(i1, 0);
+    ASSERT_LT(i1, static_cast<int>(k1->keypoints.size()));
+    ASSERT_GE(i0, 0);
+    ASSERT_LT(i0, static_cast<int>(k0->keypoints.size()));
+    ASSERT_TRUE(k0->p_cam[static_cast<size_t>(i0)].has_value()) << "an inlier has depth in the match keyframe";
+    const Eigen::Vector3d uvw = k1->K * (T_k1_k0 * *k0->p_cam[static_cast<size_t>(i0)]);
+    const Eigen::Vector2d uv = uvw.head<2>() / uvw.z();
+    const cv::Point2f& pt = k1->keypoints[static_cast<size_t>(i1)].pt;
+    close += (uv - Eigen::Vector2d(pt.x, pt.y)).norm() < 3.0 ? 1 : 0;
+  }
+  EXPECT_GE(close, 0.9 * r.evidence.features.size()) << "inliers must reproject under the accepted pose";
+}
+
 TEST(KfMatcher, RejectsATiltedInducedTransformAsRollPitch) {
   const TwoSubmaps tilted = MakeSubmaps(5.0 * M_PI / 180.0);  // the newer "submap frame" is rolled 5°
   KfMatcher matcher(MatchKfConfig{}, PlaneCache());
