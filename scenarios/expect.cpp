@@ -82,14 +82,6 @@ ExpectResult CheckExpectations(const Scenario& scenario, const RunEvaluation& e)
       root.Fail(strategy, "'" + strategy + "' is not a strategy (none, 3d, kf, both)");
     }
     MapReader reader = root.Child(strategy);
-    for (const auto& key : kv.second) {
-      const std::string name = key.first.as<std::string>();
-      const std::string suffix = "_at_shift_0";
-      if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0) {
-        reader.Raw(name);
-        out.notes.push_back(strategy + "." + name + ": a sweep threshold, checked by regolith sweep");
-      }
-    }
     const StrategyMetrics* m = Find(e, strategy);
     if (!m) {
       out.notes.push_back("expect." + strategy + ": strategy not run (--strategies), not checked");

@@ -6,7 +6,6 @@
 //   candidate_recall_min                  queued share ≥ value  false_constraints_max count ≤ value
 //   n_matches_min                         accepted ≥ value      rmse_pos_max_m        rmse_pos_m ≤ value [m]
 //   ate_max_m                             ate_rmse_m ≤ value    rmse_pos_below: S     rmse_pos_m < that of strategy S
-// Keys ending in `_at_shift_0` belong to `regolith sweep` and are noted, not checked, by a run.
 #include <string>
 #include <vector>
 

@@ -1,5 +1,7 @@
 #include "scenarios/run_failures.h"
 
+#include <nlohmann/json.hpp>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -176,6 +178,7 @@ int WriteFailureCases(const ScenarioRunResult& run, const RunEvaluation& e, cons
   const std::vector<Eigen::Isometry3d> origins = GroundTruthOrigins(run.submaps, gt);
   std::ofstream index(dir + "/index.md");
   index << "| case | kind | overlap | why |\n|---|---|---|---|\n";
+  nlohmann::json cases = nlohmann::json::array();  // index.json: the same list, for `regolith aggregate`
   int count = 0;
   for (size_t k = 0; k < run.strategies.size(); ++k) {
     const StrategyRun& s = run.strategies[k];
@@ -195,9 +198,14 @@ int WriteFailureCases(const ScenarioRunResult& run, const RunEvaluation& e, cons
       WriteWhy(c, *s.back_end, e.strategies[k], folder + "/why.txt");
       index << "| [" << name << "](" << name << "/why.txt) | " << c.kind << " | " << c.truth->overlap << " | ![](" << name
             << "/keyframes.png) |\n";
+      cases.push_back({{"case", name}, {"strategy", s.name}, {"kind", c.kind}, {"overlap", c.truth->overlap},
+                       {"query", c.truth->query_id}, {"match", c.truth->match_id}});
       ++count;
     }
   }
+  std::ofstream json(dir + "/index.json");
+  json << cases.dump(1) << "\n";
+  if (!index || !json) throw std::runtime_error("cannot write the failure index in " + dir);
   return count;
 }
 

@@ -3,7 +3,8 @@
 // not recalled, and for every false constraint, per strategy with matchers, a folder
 // <strategy>_q<Q>_m<M>/ with the two closest keyframes side by side (keyframes.png), both submap
 // clouds in the ground-truth world frame (clouds.ply: query grey 60, match grey 200) and
-// why.txt (overlap, prior and its error, the rejection reasons per modality); index.md lists them.
+// why.txt (overlap, prior and its error, the rejection reasons per modality); index.md lists them,
+// index.json too (case, strategy, kind, overlap, query, match) for `regolith aggregate`.
 #include <string>
 #include <vector>
 

@@ -21,14 +21,6 @@ struct LightingPass {
   sim::Lighting lighting;   ///< sun direction, softness, sky
 };
 
-/// A sweep: the same scenario run once per value of one key (dotted path into the YAML,
-/// list indices as numbers, e.g. `lighting.1.sun_azimuth_deg`).
-struct Sweep {
-  std::string key;             ///< dotted key path; empty = no sweep
-  std::vector<double> values;  ///< values substituted at `key`, in YAML units (degrees)
-  bool empty() const { return key.empty(); }
-};
-
 /// Largest start_epoch_ns [ns] (year 2096): epoch + sequence time stays far inside int64.
 inline constexpr int64_t kMaxStartEpochNs = 4000000000000000000;
 
@@ -50,8 +42,6 @@ struct Scenario {
   int max_frames = 0;               ///< simulate at most this many stereo frames, 0 = all [-]
   YAML::Node slam;                  ///< raw SLAM overrides (a map, parsed by later stages)
   YAML::Node expect;                ///< raw CI thresholds (a map, parsed by later stages)
-  Sweep sweep;                      ///< the sweep declared in the file (empty if none)
-  int sweep_index = -1;             ///< which sweep value is applied, -1 = none
   bool quick = false;               ///< the file's `quick:` overrides are applied
 
   /// The lighting of the pass that contains sequence time t.

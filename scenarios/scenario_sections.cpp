@@ -115,6 +115,7 @@ void ParseSegmentBody(MapReader m, Kind kind, int index, sim::PathSegment* s) {
       m.Get("lateral_offset_m", &s->lateral_offset_m);
       m.GetDeg("heading_offset_deg", &s->heading_offset_rad, Bound::Closed(-180.0, 180.0));
       m.Get("reverse", &s->reverse);
+      m.GetDeg("cross_angle_deg", &s->cross_angle_rad, Bound::Closed(-180.0, 180.0));
       break;
     case Kind::kWaypoints: break;
   }

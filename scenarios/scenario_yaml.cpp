@@ -1,4 +1,4 @@
-// Scenario loading: file -> YAML (quick overrides merged, sweep value substituted) -> Scenario.
+// Scenario loading: file -> YAML (quick overrides merged) -> Scenario.
 #include "scenarios/scenario_yaml.h"
 
 #include <cerrno>
@@ -33,54 +33,6 @@ void MergeInto(YAML::Node base, const YAML::Node& over) {
   }
 }
 
-Sweep ParseSweep(MapReader m) {
-  Sweep sweep;
-  if (!m.node().IsMap()) return sweep;
-  m.Get("key", &sweep.key);
-  if (sweep.key.empty()) m.FailHere("missing key 'key' (the dotted path that is swept)");
-  const YAML::Node values = m.Raw("values");
-  if (!values.IsSequence() || values.size() == 0) m.Fail("values", "must be a non-empty list");
-  for (size_t i = 0; i < values.size(); ++i) {
-    sweep.values.push_back(ScalarAsDouble(m.file(), values[i], m.LineOf("values"),
-                                          m.KeyPath("values") + "[" + std::to_string(i) + "]"));
-  }
-  m.Finish();
-  return sweep;
-}
-
-/// Sets the node at the dotted `key` path of `root` to `value`; the last map key may be new.
-void Substitute(YAML::Node root, const std::string& key, double value, const std::string& file,
-                int sweep_line) {
-  std::vector<std::string> parts;
-  std::stringstream ss(key);
-  for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
-  YAML::Node node = root;
-  for (size_t i = 0; i < parts.size(); ++i) {
-    const bool last = i + 1 == parts.size();
-    const std::string where = "sweep.key: '" + key + "': '" + parts[i] + "' ";
-    if (node.IsSequence()) {
-      char* end = nullptr;
-      const long index = std::strtol(parts[i].c_str(), &end, 10);
-      if (*end != '\0' || index < 0 || index >= static_cast<long>(node.size())) {
-        throw ScenarioError(file + ":" + std::to_string(sweep_line) + ": " + where +
-                            "is not an index of a list of " + std::to_string(node.size()));
-      }
-      node.reset(node[static_cast<size_t>(index)]);
-    } else if (node.IsMap()) {
-      const YAML::Node& c = node;
-      if (!last && !c[parts[i]].IsDefined()) {
-        throw ScenarioError(file + ":" + std::to_string(sweep_line) + ": " + where + "does not exist");
-      }
-      YAML::Node child = node[parts[i]];
-      node.reset(child);
-    } else {
-      throw ScenarioError(file + ":" + std::to_string(sweep_line) + ": " + where +
-                          "is below a plain value");
-    }
-    if (last) node = value;
-  }
-}
-
 Scenario ParseRoot(YAML::Node root, const std::string& file, const LoadOptions& options) {
   MapReader m(root, file, "", 1);
   if (!root.IsMap()) m.FailHere("a scenario file must be a map of keys");
@@ -104,7 +56,6 @@ Scenario ParseRoot(YAML::Node root, const std::string& file, const LoadOptions& 
     MapReader check(m.Raw(raw), file, raw, m.LineOf(raw));  // validates: a map or absent
     (std::string(raw) == "slam" ? s.slam : s.expect) = check.node();
   }
-  s.sweep = ParseSweep(m.Child("sweep"));
   m.Raw("quick");  // merged by the caller when asked for; checked there
   m.Finish();
   s.quick = options.quick;
@@ -113,59 +64,39 @@ Scenario ParseRoot(YAML::Node root, const std::string& file, const LoadOptions& 
   return s;
 }
 
-Scenario ParseVariant(const std::string& text, const std::string& file, const LoadOptions& options) {
-  YAML::Node root = LoadYaml(text, file);
-  if (!root.IsMap()) MapReader(root, file, "", 1).FailHere("a scenario file must be a map of keys");
-  const YAML::Node quick = root["quick"];
-  if (options.quick && !quick.IsDefined()) {
-    // Running the full scenario while reporting "(quick)" would silently mislabel the run.
-    throw ScenarioError(file + ": the quick form was asked for (--quick) but the file has no "
-                        "'quick:' block");
-  }
-  if (options.quick) {
-    MapReader check(quick, file, "quick", LineOf(root, 1));
-    if (check.Has("name") || check.Has("quick")) check.FailHere("may not override name or quick");
-    MergeInto(root, quick);
-  }
-  Scenario s = ParseRoot(root, file, options);
-  if (s.sweep.empty()) {
-    if (options.sweep_index > 0) {
-      throw ScenarioError(file + ": sweep index " + std::to_string(options.sweep_index) +
-                          " requested but the file declares no sweep");
-    }
-    return s;
-  }
-  const int index = options.sweep_index < 0 ? 0 : options.sweep_index;
-  if (index >= static_cast<int>(s.sweep.values.size())) {
-    throw ScenarioError(file + ": sweep index " + std::to_string(index) + " out of range (" +
-                        std::to_string(s.sweep.values.size()) + " values)");
-  }
-  const int sweep_line = LineOf(root["sweep"], 1);
-  const Sweep sweep = s.sweep;
-  Substitute(root, sweep.key, sweep.values[index], file, sweep_line);
-  s = ParseRoot(root, file, options);
-  s.sweep = sweep;
-  s.sweep_index = index;
-  std::ostringstream value;
-  value << sweep.values[index];
-  s.name += "_" + sweep.key.substr(sweep.key.rfind('.') + 1) + "_" + value.str();
-  return s;
+Scenario ParseForm(const std::string& text, const std::string& file, const LoadOptions& options) {
+  return ParseRoot(ScenarioTree(text, file, options.quick), file, options);
 }
 
 }  // namespace
 
+YAML::Node ScenarioTree(const std::string& text, const std::string& file, bool quick) {
+  YAML::Node root = LoadYaml(text, file);
+  if (!root.IsMap()) MapReader(root, file, "", 1).FailHere("a scenario file must be a map of keys");
+  const YAML::Node overrides = root["quick"];
+  if (quick && !overrides.IsDefined()) {
+    // Running the full scenario while reporting "(quick)" would silently mislabel the run.
+    throw ScenarioError(file + ": the quick form was asked for (--quick) but the file has no "
+                        "'quick:' block");
+  }
+  if (quick) {
+    MapReader check(overrides, file, "quick", LineOf(root, 1));
+    if (check.Has("name") || check.Has("quick")) check.FailHere("may not override name or quick");
+    MergeInto(root, overrides);
+  }
+  return root;
+}
+
+Scenario ParseScenarioTree(YAML::Node root, const std::string& file, bool quick) {
+  return ParseRoot(root, file, LoadOptions{quick});
+}
+
 Scenario ParseScenarioText(const std::string& text, const std::string& file,
                            const LoadOptions& options) {
-  // Check every form the file can take, so a broken quick form or sweep value fails now.
+  // Check both forms the file can take, so a broken quick form fails now.
   const YAML::Node root = LoadYaml(text, file);
-  const bool has_quick = root.IsMap() && root["quick"].IsDefined();
-  for (bool quick : {false, true}) {
-    if (quick && !has_quick) continue;
-    LoadOptions probe{quick, 0};
-    const Scenario s = ParseVariant(text, file, probe);
-    for (int i = 1; i < SweepVariantCount(s); ++i) ParseVariant(text, file, {quick, i});
-  }
-  return ParseVariant(text, file, options);
+  if (root.IsMap() && root["quick"].IsDefined() && !options.quick) ParseForm(text, file, {true});
+  return ParseForm(text, file, options);
 }
 
 Scenario LoadScenario(const std::string& path, const LoadOptions& options) {
@@ -176,10 +107,6 @@ Scenario LoadScenario(const std::string& path, const LoadOptions& options) {
   std::stringstream text;
   text << in.rdbuf();
   return ParseScenarioText(text.str(), path, options);
-}
-
-int SweepVariantCount(const Scenario& scenario) {
-  return scenario.sweep.empty() ? 1 : static_cast<int>(scenario.sweep.values.size());
 }
 
 }  // namespace regolith::scenarios

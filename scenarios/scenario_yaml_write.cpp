@@ -159,6 +159,7 @@ void EmitSegment(YAML::Emitter& out, const sim::PathSegment& g) {
       out << YAML::Key << "lateral_offset_m" << YAML::Value << Num(g.lateral_offset_m);
       out << YAML::Key << "heading_offset_deg" << YAML::Value << Deg(g.heading_offset_rad);
       out << YAML::Key << "reverse" << YAML::Value << g.reverse;
+      out << YAML::Key << "cross_angle_deg" << YAML::Value << Deg(g.cross_angle_rad);
       break;
     case Kind::kWaypoints: break;
   }
@@ -213,10 +214,6 @@ std::string ScenarioToYaml(const Scenario& s) {
   YAML::Emitter out;
   out << YAML::Comment("regolith scenario with every value in effect (source: " + s.source_file +
                        (s.quick ? ", quick form" : "") + ")");
-  if (s.sweep_index >= 0) {
-    out << YAML::Newline << YAML::Comment("sweep variant " + std::to_string(s.sweep_index) + ": " +
-                                          s.sweep.key + " = " + Num(s.sweep.values[s.sweep_index]));
-  }
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << s.name;
   out << YAML::Key << "seed" << YAML::Value << s.seed;

@@ -47,6 +47,8 @@ bool SegmentIsValid(const PathConfig& config, int i, std::string* why) {
       return Fail(why, Field(where, "lateral_offset_m", seg.lateral_offset_m, "must be finite"));
     if (!std::isfinite(seg.heading_offset_rad))
       return Fail(why, Field(where, "heading_offset_rad", seg.heading_offset_rad, "must be finite"));
+    if (!std::isfinite(seg.cross_angle_rad))
+      return Fail(why, Field(where, "cross_angle_rad", seg.cross_angle_rad, "must be finite"));
   }
   return true;
 }

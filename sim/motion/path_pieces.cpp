@@ -102,4 +102,26 @@ std::vector<Piece> OffsetPieces(const std::vector<Piece>& pieces, double lateral
   return reversed;
 }
 
+std::vector<Piece> RotatePieces(const std::vector<Piece>& pieces, double angle_rad) {
+  if (angle_rad == 0.0 || pieces.empty()) return pieces;
+  double total = 0.0;
+  for (const Piece& piece : pieces) total += piece.length;
+  Eigen::Vector2d pivot = pieces.back().EndPoint();
+  double before = 0.0;
+  for (const Piece& piece : pieces) {
+    if (before + piece.length >= 0.5 * total) {
+      pivot = piece.PointAt(0.5 * total - before);
+      break;
+    }
+    before += piece.length;
+  }
+  const Eigen::Rotation2Dd R(angle_rad);
+  std::vector<Piece> out = pieces;
+  for (Piece& piece : out) {
+    piece.p0 = pivot + R * (piece.p0 - pivot);
+    piece.heading0 += angle_rad;
+  }
+  return out;
+}
+
 }  // namespace regolith::sim::motion

@@ -232,7 +232,8 @@ class Expander {
       throw std::invalid_argument(where + ": revisit_segment = " + std::to_string(seg.revisit_segment) +
                                   " has no path to revisit");
     }
-    std::vector<Piece> pieces = OffsetPieces(source, seg.lateral_offset_m, seg.reverse, where);
+    std::vector<Piece> pieces =
+        RotatePieces(OffsetPieces(source, seg.lateral_offset_m, seg.reverse, where), seg.cross_angle_rad);
     if ((pieces.front().p0 - position_).norm() > kSamePoint) Line(pieces.front().p0, i, false, "");
     pieces.front().blend_start = false;  // keep the revisited geometry exact
     for (Piece& piece : pieces) {

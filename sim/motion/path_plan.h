@@ -49,5 +49,8 @@ std::vector<Step> PlanPath(const PathConfig& config);
 /// then optionally reversed. Throws if an arc's radius would become ≤ 0.
 std::vector<Piece> OffsetPieces(const std::vector<Piece>& pieces, double lateral_m, bool reverse,
                                 const std::string& where);
+/// `pieces` turned by `angle_rad` about the point at half their total length (a revisit that
+/// crosses its original there at that angle).
+std::vector<Piece> RotatePieces(const std::vector<Piece>& pieces, double angle_rad);
 
 }  // namespace regolith::sim::motion

@@ -22,7 +22,9 @@ namespace regolith::sim {
 ///  then a left and a right lobe of radius_m (right first if clockwise), tangent to the heading.
 ///  turn-in-place: yaw by angle_rad at rest. stop: zero velocity for duration_s. revisit: the
 ///  pieces of segment `revisit_segment` again (after a transit line to their start), offset
-///  laterally, optionally reversed, with the body yawed by heading_offset_rad vs. the path.
+///  laterally, optionally reversed, turned by cross_angle_rad about the midpoint of its length
+///  (so it crosses the original there at that angle; π retraces a straight original in reverse),
+///  with the body yawed by heading_offset_rad vs. the path.
 ///  Corners that cannot be blended (after arcs, at revisit starts, heading offset changes)
 ///  become a stop with a turn in place.
 struct PathSegment {
@@ -38,6 +40,8 @@ struct PathSegment {
   double lateral_offset_m = 0.0;                     ///< revisit: offset to the left of the original [m]
   double heading_offset_rad = 0.0;                   ///< revisit: yaw offset of the body vs. the path [rad]
   bool reverse = false;                              ///< revisit: traverse in the opposite direction
+  double cross_angle_rad = 0.0;                      ///< revisit: the path turned by this about its
+                                                     ///< midpoint (crosses the original there) [rad]
   std::vector<Eigen::Vector2d> waypoints;            ///< waypoints: points to pass through [m]
 };
 

@@ -72,10 +72,14 @@ TEST(Expect, StrategiesNotRunAreNotedAndUnavailableOnesFail) {
   EXPECT_FALSE(r.passed()) << "an unavailable strategy cannot meet its thresholds";
 }
 
-TEST(Expect, SweepThresholdsAreLeftToTheSweep) {
-  const ExpectResult r = CheckExpectations(WithExpect("{both: {loop_recall_min_at_shift_0: 0.8}}"), Evaluation());
-  EXPECT_TRUE(r.checks.empty());
-  EXPECT_EQ(r.notes.size(), 1u);
+TEST(Expect, UnknownThresholdIsANamedError) {
+  try {
+    CheckExpectations(WithExpect("{both: {loop_recall_min_at_shift_0: 0.8}}"), Evaluation());
+    FAIL() << "expected an error";
+  } catch (const ScenarioError& e) {
+    EXPECT_NE(std::string(e.what()).find("expect.both.loop_recall_min_at_shift_0: unknown key"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(RunReport, PaperTableHasTheFourColumnsAndMarksUnavailableStrategies) {

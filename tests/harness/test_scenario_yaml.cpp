@@ -82,7 +82,8 @@ TEST(ScenarioYaml, OtherOutOfRangeAndStructuralErrors) {
   EXPECT_NE(ErrorOf(Replace(kValid, "preset: etna", "preset: venus")).find("broken.yaml:3: terrain.preset: 'venus'"),
             std::string::npos);
   EXPECT_NE(ErrorOf(std::string(kValid) + "slam: 3\n").find("broken.yaml:12: slam: '3' must be a map"), std::string::npos);
-  EXPECT_NE(ErrorOf(std::string(kValid) + "sweep: {key: path.nope.x, values: [1]}\n").find("sweep.key"), std::string::npos);
+  EXPECT_NE(ErrorOf(std::string(kValid) + "sweep: {key: seed, values: [1]}\n").find("broken.yaml:12: sweep:"),
+            std::string::npos) << "sweeps are sweep files now, not a scenario key";
   EXPECT_NE(ErrorOf("name: [unclosed\n").find("broken.yaml:"), std::string::npos);
 }
 
@@ -101,26 +102,20 @@ TEST(ScenarioYaml, MissingFileIsNamed) {
   }
 }
 
-TEST(ScenarioYaml, QuickOverridesMergeAndSweepsSubstitute) {
-  const std::string text = std::string(kValid) +
-      "sweep: {key: lighting.1.sun_azimuth_deg, values: [90, 270]}\n"
-      "quick: {max_frames: 7, terrain: {size_m: 6}, sweep: {values: [45]}}\n";
-  const Scenario full = ParseScenarioText(text, "t.yaml", {false, 1});
-  EXPECT_EQ(SweepVariantCount(full), 2);
-  EXPECT_NEAR(full.lighting[1].lighting.sun_azimuth_rad, 1.5 * M_PI, 1e-12);
+TEST(ScenarioYaml, QuickOverridesMerge) {
+  const std::string text = std::string(kValid) + "quick: {max_frames: 7, terrain: {size_m: 6}}\n";
+  const Scenario full = ParseScenarioText(text, "t.yaml", {false});
   EXPECT_DOUBLE_EQ(full.terrain.size_m, 10.0);
-  EXPECT_EQ(full.name, "t_sun_azimuth_deg_270");
-  const Scenario quick = ParseScenarioText(text, "t.yaml", {true, -1});
+  EXPECT_EQ(full.max_frames, 0);
+  const Scenario quick = ParseScenarioText(text, "t.yaml", {true});
   EXPECT_DOUBLE_EQ(quick.terrain.size_m, 6.0) << "quick override";
   EXPECT_DOUBLE_EQ(quick.terrain.resolution_m, 0.05) << "kept from the base: maps merge";
   EXPECT_EQ(quick.max_frames, 7);
-  EXPECT_EQ(SweepVariantCount(quick), 1);
-  EXPECT_NEAR(quick.lighting[1].lighting.sun_azimuth_rad, M_PI / 4, 1e-12);
 }
 
 TEST(ScenarioYaml, QuickWithoutAQuickBlockIsAnErrorNamingTheFile) {
   try {
-    ParseScenarioText(kValid, "noquick.yaml", {/*quick=*/true, -1});
+    ParseScenarioText(kValid, "noquick.yaml", {/*quick=*/true});
     FAIL() << "the full scenario must not run under the quick label";
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("noquick.yaml: ", 0), 0u) << e.what();
@@ -194,7 +189,7 @@ TEST(ShippedScenarios, EveryFileParsesInEveryForm) {
     ++files;
     SCOPED_TRACE(entry.path().string());
     for (bool quick : {false, true}) {
-      const Scenario s = LoadScenario(entry.path().string(), {quick, -1});
+      const Scenario s = LoadScenario(entry.path().string(), {quick});
       std::string why;
       EXPECT_TRUE(s.IsValid(&why)) << why;
       EXPECT_FALSE(s.path.segments.empty());
@@ -210,16 +205,9 @@ TEST(ShippedScenarios, EveryFileParsesInEveryForm) {
       } catch (const std::exception& e) {
         ADD_FAILURE() << (quick ? "quick: " : "") << e.what();
       }
-      for (int i = 0; i < SweepVariantCount(s); ++i) LoadScenario(entry.path().string(), {quick, i});
     }
   }
-  EXPECT_GE(files, 6) << "lab, lab_long, lab_corridor, etna, sun_sweep, heading_sweep";
-  const Scenario sun = LoadScenario(dir.string() + "/sun_sweep.yaml", {false, 6});
-  EXPECT_EQ(SweepVariantCount(sun), 7);
-  EXPECT_NEAR(sun.lighting[1].lighting.sun_azimuth_rad - sun.lighting[0].lighting.sun_azimuth_rad, M_PI, 1e-12)
-      << "last variant: sun shifted by 180°";
-  const Scenario heading = LoadScenario(dir.string() + "/heading_sweep.yaml", {false, 3});
-  EXPECT_NEAR(heading.path.segments[2].heading_offset_rad, M_PI / 2, 1e-12);
+  EXPECT_GE(files, 6) << "demo_drive, lab, lab_long, lab_corridor, etna, revisit";
 }
 
 }  // namespace

@@ -17,7 +17,7 @@ const SimulatedRun& GetRun(const std::string& scenario_file, bool quick, const s
   auto& slot = cache[key];
   if (slot) return *slot;
   auto run = std::make_unique<SimulatedRun>();
-  run->scenario = LoadScenario(std::string(REGOLITH_SOURCE_DIR) + "/" + scenario_file, {quick, -1});
+  run->scenario = LoadScenario(std::string(REGOLITH_SOURCE_DIR) + "/" + scenario_file, {quick});
   const auto root = std::filesystem::temp_directory_path() / ("regolith_scenario_test_" + key);
   std::filesystem::remove_all(root);
   run->dataset_dir = (root / "dataset").string();

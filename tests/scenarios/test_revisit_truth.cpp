@@ -44,7 +44,7 @@ std::vector<OverlapRow> ReadOverlap(const std::string& path) {
 }
 
 TEST(RevisitTruth, QuickEtnaPairsOnlyWhereThePathReturns) {
-  Scenario s = LoadScenario(std::string(REGOLITH_SOURCE_DIR) + "/scenarios/etna.yaml", {/*quick=*/true, -1});
+  Scenario s = LoadScenario(std::string(REGOLITH_SOURCE_DIR) + "/scenarios/etna.yaml", {/*quick=*/true});
   s.rig.width /= 2;
   s.rig.height /= 2;
   s.rig.fx /= 2;

@@ -15,7 +15,7 @@ class ShippedQuick : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(ShippedQuick, SimulatesAndReadsBack) {
   const std::string file = std::string(REGOLITH_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml";
-  const Scenario s = LoadScenario(file, {/*quick=*/true, -1});
+  const Scenario s = LoadScenario(file, {/*quick=*/true});
   const std::string dir = (std::filesystem::temp_directory_path() / ("regolith_quick_" + GetParam())).string();
   std::filesystem::remove_all(dir);
   SimulateOptions options;
@@ -35,8 +35,7 @@ TEST_P(ShippedQuick, SimulatesAndReadsBack) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, ShippedQuick,
-                         ::testing::Values("demo_drive", "lab", "lab_long", "lab_corridor", "etna", "sun_sweep",
-                                           "heading_sweep"));
+                         ::testing::Values("demo_drive", "lab", "lab_long", "lab_corridor", "etna", "revisit"));
 
 }  // namespace
 }  // namespace regolith::scenarios

@@ -25,7 +25,6 @@ struct RunArgs {
   std::string odometry = "simulated";
   bool quick = false;
   bool save_dataset = false;
-  int sweep_index = -1;
 };
 
 void PrintSummary(const nlohmann::json& report, const std::string& out) {
@@ -39,7 +38,7 @@ void PrintSummary(const nlohmann::json& report, const std::string& out) {
 }
 
 int Run(const RunArgs& args) {
-  const scenarios::Scenario s = scenarios::LoadScenario(args.scenario, {args.quick, args.sweep_index});
+  const scenarios::Scenario s = scenarios::LoadScenario(args.scenario, {args.quick});
   const std::vector<slam::MatchingStrategy> strategies = ParseStrategies(args.strategies);
   const scenarios::SlamSettings settings = scenarios::ScenarioSlamSettings(s, args.odometry);
   PrepareWritableFolder(args.out);
@@ -97,8 +96,6 @@ const CommandRegistrar kRun{
           ->capture_default_str();
       sub.add_flag("--quick", args->quick, "Use the file's short quick: form (CI)");
       sub.add_flag("--save-dataset", args->save_dataset, "Also write the dataset to OUT/dataset");
-      sub.add_option("--sweep-index", args->sweep_index, "Which value of the file's sweep to run (default: first)")
-          ->check(CLI::NonNegativeNumber);
       return [args] { return Run(*args); };
     }};
 

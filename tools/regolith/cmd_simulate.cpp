@@ -1,4 +1,4 @@
-// `regolith simulate SCENARIO.yaml --out DIR [--max-frames N] [--quick] [--sweep-index I]`:
+// `regolith simulate SCENARIO.yaml --out DIR [--max-frames N] [--quick]`:
 // a scenario file -> a synthetic stereo-inertial dataset (EuRoC/ASL, KITTI, TUM, depth, overlap).
 #include <cstdio>
 #include <limits>
@@ -18,7 +18,6 @@ struct SimulateArgs {
   std::string out;
   int max_frames = 0;
   bool quick = false;
-  int sweep_index = -1;
   bool no_kitti = false;
   bool no_depth = false;
   bool no_overlap = false;
@@ -53,20 +52,12 @@ const CommandRegistrar kSimulate{
       sub.add_option("--max-frames", args->max_frames, "Stop after N stereo frames (0 = all)")
           ->check(IntegerIn(0, std::numeric_limits<int>::max()));
       sub.add_flag("--quick", args->quick, "Use the file's short quick: form (CI)");
-      sub.add_option("--sweep-index", args->sweep_index,
-                     "Which value of the file's sweep to simulate (default: the first)")
-          ->check(IntegerIn(0, std::numeric_limits<int>::max()));
       sub.add_flag("--no-kitti", args->no_kitti, "Skip the KITTI layout");
       sub.add_flag("--no-depth", args->no_depth, "Skip the depth EXR files");
       sub.add_flag("--no-overlap", args->no_overlap, "Skip frame_overlap.csv");
       return [args] {
         const scenarios::Scenario s =
-            scenarios::LoadScenario(args->scenario, {args->quick, args->sweep_index});
-        if (s.sweep_index >= 0) {
-          std::printf("sweep variant %d of %d: %s = %g\n", s.sweep_index,
-                      scenarios::SweepVariantCount(s), s.sweep.key.c_str(),
-                      s.sweep.values[s.sweep_index]);
-        }
+            scenarios::LoadScenario(args->scenario, {args->quick});
         PrepareWritableFolder(args->out);  // fail now, not after generating the terrain
         scenarios::SimulateOptions options;
         options.max_frames = args->max_frames;

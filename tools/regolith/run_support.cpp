@@ -58,8 +58,11 @@ std::string SoftwareVersion() {
   return status == 0 && !v.empty() ? v : "unknown (no git checkout at " REGOLITH_SOURCE_DIR ")";
 }
 
-bool RunPlotScript(const std::string& out_dir) {
-  const std::string script = std::string(REGOLITH_SOURCE_DIR) + "/tools/plot_report.py";
+namespace {
+
+/// Runs tools/<script> with one argument; prints why and returns false when it cannot.
+bool RunPythonPlot(const std::string& script_name, const std::string& argument) {
+  const std::string script = std::string(REGOLITH_SOURCE_DIR) + "/tools/" + script_name;
   if (!std::filesystem::exists(script)) {
     std::fprintf(stderr, "regolith: no figures: %s not found\n", script.c_str());
     return false;
@@ -67,12 +70,18 @@ bool RunPlotScript(const std::string& out_dir) {
   int status = 0;
   // Debian's interpreter first: python3-matplotlib belongs to it, not to a user's pyenv/venv.
   const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string log = Capture(python + " " + Quoted(script) + " " + Quoted(out_dir + "/report.json") + " 2>&1", &status);
+  const std::string log = Capture(python + " " + Quoted(script) + " " + Quoted(argument) + " 2>&1", &status);
   if (status != 0) {
     std::fprintf(stderr, "regolith: no figures: %s failed: %s\n", script.c_str(), log.c_str());
     return false;
   }
   return true;
 }
+
+}  // namespace
+
+bool RunPlotScript(const std::string& out_dir) { return RunPythonPlot("plot_report.py", out_dir + "/report.json"); }
+
+bool RunSweepPlotScript(const std::string& out_dir) { return RunPythonPlot("plot_sweep.py", out_dir); }
 
 }  // namespace regolith::tools

@@ -15,5 +15,8 @@ std::string SoftwareVersion();
 /// Runs tools/plot_report.py on out_dir/report.json; prints why when it cannot (no python3 or
 /// matplotlib) and returns false — the report is still complete without the figures.
 bool RunPlotScript(const std::string& out_dir);
+/// Runs tools/plot_sweep.py on a sweep folder (curves.csv, sweep.json): the recall and
+/// precision plots per axis; like RunPlotScript, false (and why on stderr) when it cannot.
+bool RunSweepPlotScript(const std::string& out_dir);
 
 }  // namespace regolith::tools

@@ -31,7 +31,7 @@ std::string DefaultDataset() {
   const auto dir = std::filesystem::temp_directory_path() / "regolith_bench_match3d";
   if (!std::filesystem::exists(dir / "mav0")) {
     std::printf("simulating the quick lab_long scenario into %s ...\n", dir.c_str());
-    const auto scenario = scenarios::LoadScenario(std::string(REGOLITH_SOURCE_DIR) + "/scenarios/lab_long.yaml", {true, -1});
+    const auto scenario = scenarios::LoadScenario(std::string(REGOLITH_SOURCE_DIR) + "/scenarios/lab_long.yaml", {true});
     scenarios::SimulateOptions options;
     options.write_kitti = false;
     scenarios::SimulateToDataset(scenario, dir.string(), options);

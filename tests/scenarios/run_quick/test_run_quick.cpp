@@ -17,7 +17,7 @@ class RunQuick : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RunQuick, MeetsItsExpectBlock) {
   const std::string file = std::string(REGOLITH_SOURCE_DIR) + "/scenarios/" + GetParam() + ".yaml";
-  const Scenario s = LoadScenario(file, {/*quick=*/true, -1});
+  const Scenario s = LoadScenario(file, {/*quick=*/true});
   ASSERT_TRUE(s.expect && s.expect.IsMap()) << GetParam() << " ships without an expect: block";
   const SlamSettings settings = ScenarioSlamSettings(s, "simulated");
   const std::vector<slam::MatchingStrategy> all = {slam::MatchingStrategy::kNone, slam::MatchingStrategy::k3d,

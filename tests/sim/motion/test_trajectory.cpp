@@ -298,3 +298,34 @@ TEST(Trajectory, RevisitOfACircleWithOffsetChangesItsRadius) {
 
 }  // namespace
 }  // namespace regolith::sim
+
+namespace regolith::sim {
+namespace {
+
+TEST(Trajectory, RevisitWithACrossAngleCrossesTheOriginalAtItsMidpoint) {
+  PathConfig config;
+  PathSegment line = Segment(Kind::kLine);
+  line.to = {8.0, 0.0};  // midpoint (4, 0)
+  PathSegment revisit = Segment(Kind::kRevisit);
+  revisit.revisit_segment = 0;
+  revisit.cross_angle_rad = M_PI / 3;
+  config.segments = {line, revisit};
+  const Trajectory trajectory(motion_test::Smooth(config), Flat());
+  const Eigen::Vector2d pivot(4.0, 0.0), direction(std::cos(M_PI / 3), std::sin(M_PI / 3));
+  int on_crossing = 0;
+  for (int64_t t = 0; t <= trajectory.duration_ns(); t += 50 * kMs) {
+    const BodyState s = trajectory.At(t);
+    const Eigen::Vector2d v = s.v_world.head<2>();
+    if (s.segment != 1 || v.norm() < 0.15 || v.normalized().dot(direction) < 1.0 - 1e-9) continue;
+    ++on_crossing;
+    const Eigen::Vector2d d = s.T_world_body.translation().head<2>() - pivot;
+    EXPECT_NEAR(d.x() * direction.y() - d.y() * direction.x(), 0.0, 1e-9) << "on the line through (4, 0) at 60°";
+    EXPECT_NEAR(std::remainder(Yaw(s) - M_PI / 3, 2 * M_PI), 0.0, 1e-9) << "driving along it, body aligned";
+  }
+  EXPECT_GT(on_crossing, 200);
+  EXPECT_LT((trajectory.At(trajectory.duration_ns()).T_world_body.translation().head<2>() -
+             (pivot + 4.0 * direction)).norm(), 1e-9) << "ends 4 m past the crossing";
+}
+
+}  // namespace
+}  // namespace regolith::sim

@@ -1,8 +1,8 @@
-# Recall vs. sun change (paper's lighting experiment): a 10 m traverse, a detour back, and the
-# same traverse revisited in the same direction with the sun azimuth shifted by 0°…180°.
-# The sweep substitutes each value at `key` (here the second pass's absolute azimuth: the first
-# pass is at 135°, so the values are shifts of 0, 30, …, 180°).
-name: sun_sweep
+# The base of the two shipped sweeps (scenarios/sweeps/): a 10 m traverse over etna-like ground,
+# a detour back behind its start, and the traverse driven again. The sweeps change the second
+# pass: its sun (lighting pass 1, from 100 s, during the detour) and the angle at which it
+# crosses the first traverse (path segment 2, `cross_angle_deg`: 180 retraces it in reverse).
+name: revisit
 seed: 21
 terrain: {preset: etna, size_m: 30, resolution_m: 0.02}
 rig: {rate_hz: 10}
@@ -17,10 +17,8 @@ path:
     - revisit: {segment: 0}                                   # 2: the traverse again, same direction
 lighting:
   - {from_s: 0,   sun_azimuth_deg: 135, sun_elevation_deg: 35}
-  - {from_s: 100, sun_azimuth_deg: 135, sun_elevation_deg: 35}   # swept
-sweep: {key: lighting.1.sun_azimuth_deg, values: [135, 165, 195, 225, 255, 285, 315]}
+  - {from_s: 100, sun_azimuth_deg: 135, sun_elevation_deg: 35}   # the revisit's sun
 slam: {submap: {max_path_m: 7}}
-expect: {kf: {loop_recall_min_at_shift_0: 0.8}}
 quick:
   terrain: {size_m: 14, resolution_m: 0.04}
   rig: {width: 344, height: 256, fx: 290, rate_hz: 5}
@@ -35,4 +33,3 @@ quick:
   lighting:
     - {from_s: 0,  sun_azimuth_deg: 135, sun_elevation_deg: 35}
     - {from_s: 20, sun_azimuth_deg: 135, sun_elevation_deg: 35}
-  sweep: {values: [135, 225, 315]}

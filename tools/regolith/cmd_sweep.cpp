@@ -1,0 +1,186 @@
+// `regolith sweep SWEEP.yaml --out OUT [--jobs N] [--quick] [--list] [--emit-jobs FILE]` and
+// `regolith aggregate OUT` (issue 10): a grid of scenarios, each an ordinary `regolith run` in
+// its own process (OUT/points/<name>/), gathered into sweep.csv, curves.csv, plots, sweep.md
+// and one failure index. Re-running resumes; --emit-jobs hands the points to GNU parallel or Slurm.
+#include <unistd.h>
+
+#include <climits>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "scenarios/sweep.h"
+#include "scenarios/sweep_aggregate.h"
+#include "scenarios/sweep_runner.h"
+#include "tools/regolith/command.h"
+#include "tools/regolith/render_io.h"
+#include "tools/regolith/run_support.h"
+
+namespace regolith::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SweepArgs {
+  std::string sweep;
+  std::string out;
+  int jobs = 1;
+  bool quick = false;
+  bool list = false;
+  std::string emit_jobs;
+  int timeout_s = 0;
+  std::string strategies;
+};
+
+std::string SelfExe() {
+  char buf[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0) throw std::runtime_error("cannot find the regolith executable (/proc/self/exe)");
+  return std::string(buf, static_cast<size_t>(n));
+}
+
+std::string Quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::vector<std::string> RunArgv(const std::string& exe, const std::string& folder, const std::string& strategies) {
+  return {exe, "run", folder + "/scenario.yaml", "--out", folder, "--strategies", strategies};
+}
+
+std::string Minutes(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.1f min", s / 60.0);
+  return buf;
+}
+
+void PrintProgress(const scenarios::SweepProgress& p) {
+  std::fprintf(stderr, "sweep: %d/%d done (%d skipped as complete), %d running, %d failed, %s elapsed%s\n",
+               p.done + p.skipped + p.failed, p.total, p.skipped, p.running, p.failed, Minutes(p.elapsed_s).c_str(),
+               p.remaining_s >= 0 ? (", ~" + Minutes(p.remaining_s) + " left").c_str() : "");
+}
+
+int Aggregate(const std::string& out) {
+  const scenarios::SweepAggregate a = scenarios::AggregateSweep(out);
+  RunSweepPlotScript(out);
+  scenarios::WriteSweepMarkdown(out, a);
+  std::printf("%d points: %d complete, %d failed, %d missing; %d failure cases\n", a.points, a.complete, a.failed,
+              a.missing, a.failure_cases);
+  for (const std::string& line : a.incomplete) std::printf("  %s\n", line.c_str());
+  std::printf("sweep: %s/sweep.md, %s/sweep.csv\n", out.c_str(), out.c_str());
+  return 0;
+}
+
+void EmitJobs(const scenarios::SweepSpec& spec, const std::vector<scenarios::SweepPoint>& points,
+              const std::string& out, const std::string& file) {
+  const std::string exe = SelfExe();
+  std::ofstream lines(file);
+  int emitted = 0;
+  for (const auto& p : points) {
+    const std::string folder = fs::absolute(scenarios::PointFolder(out, p)).lexically_normal().string();
+    if (scenarios::PointComplete(folder)) continue;
+    char timeout[32];
+    std::snprintf(timeout, sizeof(timeout), "%.0f", spec.timeout_s);
+    lines << "timeout -k 10 " << timeout << " " << Quoted(exe) << " run " << Quoted(folder + "/scenario.yaml")
+          << " --out " << Quoted(folder) << " --strategies " << spec.strategies << " > " << Quoted(folder + "/log.txt")
+          << " 2>&1\n";
+    ++emitted;
+  }
+  if (!lines) throw std::runtime_error("cannot write " + file);
+  const std::string jobs = fs::absolute(file).lexically_normal().string();
+  const std::string sbatch = out + "/sweep.sbatch";
+  std::ofstream sb(sbatch);
+  sb << "#!/bin/bash\n"
+     << "# Slurm job array of sweep " << spec.name << ": one line of " << jobs << " per task.\n"
+     << "#SBATCH --job-name=" << spec.name << "\n#SBATCH --array=1-" << std::max(emitted, 1) << "\n"
+     << "#SBATCH --cpus-per-task=2\n#SBATCH --time=" << static_cast<long>(spec.timeout_s / 60 + 5) << "\n"
+     << "#SBATCH --output=" << fs::absolute(out).lexically_normal().string() << "/slurm-%A_%a.log\n"
+     << "set -euo pipefail\n"
+     << "bash -c \"$(sed -n \"${SLURM_ARRAY_TASK_ID}p\" " << Quoted(jobs) << ")\"\n";
+  if (!sb) throw std::runtime_error("cannot write " + sbatch);
+  std::printf("%d jobs in %s (%zu points, %zu complete)\n", emitted, file.c_str(), points.size(),
+              points.size() - static_cast<size_t>(emitted));
+  std::printf("run them: parallel --jobs 2 < %s   (or: sbatch %s), then: regolith aggregate %s\n", file.c_str(),
+              sbatch.c_str(), out.c_str());
+}
+
+int Sweep(const SweepArgs& args) {
+  scenarios::SweepSpec spec = scenarios::LoadSweep(args.sweep, args.quick);
+  if (args.timeout_s > 0) spec.timeout_s = args.timeout_s;
+  if (!args.strategies.empty()) {
+    ParseStrategies(args.strategies);  // validates
+    spec.strategies = args.strategies;
+  }
+  const std::vector<scenarios::SweepPoint> points = scenarios::ExpandSweep(spec);
+  if (args.list) {
+    for (const auto& p : points) std::printf("%s\n", p.name.c_str());
+    if (args.out.empty()) return 0;
+  }
+  if (args.out.empty()) throw std::invalid_argument("--out is required (unless --list)");
+  PrepareWritableFolder(args.out);
+  scenarios::WriteSweepPoints(spec, points, args.out);
+  if (args.list) {
+    std::printf("%zu point scenarios in %s/points/<name>/scenario.yaml (run one: regolith run FILE --out DIR)\n",
+                points.size(), args.out.c_str());
+    return 0;
+  }
+  if (!args.emit_jobs.empty()) {
+    EmitJobs(spec, points, args.out, args.emit_jobs);
+    return 0;
+  }
+  const std::string exe = SelfExe();
+  std::vector<scenarios::PointJob> jobs;
+  for (const auto& p : points) {
+    const std::string folder = scenarios::PointFolder(args.out, p);
+    jobs.push_back({p.name, folder, RunArgv(exe, folder, spec.strategies)});
+  }
+  scenarios::RunnerOptions options;
+  options.jobs = args.jobs;
+  options.timeout_s = spec.timeout_s;
+  options.progress = PrintProgress;
+  std::printf("sweep %s: %zu points, %d at a time, %s per point at most\n", spec.name.c_str(), points.size(),
+              args.jobs, Minutes(spec.timeout_s).c_str());
+  const auto outcomes = scenarios::RunPoints(jobs, options);
+  int failed = 0;
+  for (const auto& o : outcomes) {
+    if (o.status != scenarios::PointOutcome::Status::kFailed && o.status != scenarios::PointOutcome::Status::kTimedOut)
+      continue;
+    ++failed;
+    std::fprintf(stderr, "sweep: point %s %s (exit %d), log %s\n", o.name.c_str(), scenarios::StatusName(o.status),
+                 o.exit_code, o.log.c_str());
+  }
+  Aggregate(args.out);
+  return failed > 0 ? 3 : 0;
+}
+
+const CommandRegistrar kSweep{
+    "sweep", "Run a grid of scenarios (a sweep file) in parallel processes; recall curves, failure index",
+    [](CLI::App& sub) -> RunFn {
+      auto args = std::make_shared<SweepArgs>();
+      sub.add_option("sweep", args->sweep, "Sweep YAML file (e.g. scenarios/sweeps/sun_sweep.yaml)")->required();
+      sub.add_option("--out", args->out, "Output folder (points/<name>/ per grid point)");
+      sub.add_option("--jobs", args->jobs, "Points run at once")->check(IntegerIn(1, 256))->capture_default_str();
+      sub.add_flag("--quick", args->quick, "Use the sweep's quick: block and the base's quick form (CI)");
+      sub.add_flag("--list", args->list, "Print the grid points; with --out also write their scenario files");
+      sub.add_option("--emit-jobs", args->emit_jobs,
+                     "Write one `regolith run` command per unfinished point to this file (GNU parallel, Slurm) "
+                     "and OUT/sweep.sbatch; runs nothing");
+      sub.add_option("--timeout-s", args->timeout_s, "Wall-time limit per point, overrides the file's timeout_s [s]")
+          ->check(IntegerIn(1, 7 * 24 * 3600));
+      sub.add_option("--strategies", args->strategies, "Override the file's strategies (comma-separated)");
+      return [args] { return Sweep(*args); };
+    }};
+
+const CommandRegistrar kAggregate{
+    "aggregate", "Build sweep.csv, curves.csv, plots, sweep.md and the failure index from a sweep folder",
+    [](CLI::App& sub) -> RunFn {
+      auto out = std::make_shared<std::string>();
+      sub.add_option("out", *out, "Sweep output folder (holds sweep.json and points/)")->required();
+      return [out] { return Aggregate(*out); };
+    }};
+
+}  // namespace
+}  // namespace regolith::tools
