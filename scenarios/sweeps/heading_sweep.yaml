@@ -7,8 +7,5 @@ grid:
   path.revisit.heading_delta_deg: [0, 30, 60, 90, 120, 150, 180]
 seeds: [21, 22, 23]
 timeout_s: 7200
-quick:
-  grid:
-    path.revisit.heading_delta_deg: [0, 90, 180]
-  seeds: [21]
+quick:                  # the base's quick form (small scenes), the same grid: ~25 min on 2 cores
   timeout_s: 1200

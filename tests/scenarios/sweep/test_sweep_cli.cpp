@@ -1,0 +1,127 @@
+// Issue 10 end to end through the CLI: a three-point quick sun sweep closes loops with
+// precision 1 and valid recall values; two emitted jobs run by GNU parallel and `regolith
+// aggregate` give byte for byte the sweep.csv of `regolith sweep`; a re-run resumes.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string output;
+};
+
+Result Shell(const std::string& command) {
+  Result r;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string Cli() { return REGOLITH_CLI; }
+std::string Data(const std::string& name) { return std::string(REGOLITH_SOURCE_DIR) + "/tests/scenarios/data/" + name; }
+
+fs::path Fresh(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("regolith_sweep_cli_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// sweep.csv as rows of column name -> value.
+std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& path) {
+  std::istringstream in(ReadFile(path));
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header;
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(in, line)) {
+    std::map<std::string, std::string> row;
+    std::stringstream ls(line);
+    std::string cell;
+    for (size_t i = 0; i < header.size(); ++i) {
+      if (!std::getline(ls, cell, ',')) cell.clear();
+      row[header[i]] = cell;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(SweepCli, QuickSunSweepOfThreePointsClosesLoopsWithPrecisionOne) {
+  const fs::path out = Fresh("sun");
+  const Result r = Shell("timeout 1500 " + Cli() + " sweep " + Data("sun_sweep_ci.yaml") + " --quick --jobs 2 --out " +
+                         out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto rows = ReadCsv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 12u) << "3 points x 4 strategies";
+  int recalled_at_zero = 0;
+  for (const auto& row : rows) {
+    SCOPED_TRACE(row.at("point") + " " + row.at("strategy"));
+    EXPECT_EQ(row.at("status"), "ok");
+    EXPECT_GT(std::stoi(row.at("should_match")), 0) << "every point revisits its traverse";
+    const double recall = std::stod(row.at("loop_recall"));
+    EXPECT_GE(recall, 0.0);
+    EXPECT_LE(recall, 1.0);
+    if (row.at("strategy") == "none") continue;
+    EXPECT_EQ(row.at("false_constraints"), "0");
+    if (!row.at("loop_precision").empty()) EXPECT_EQ(row.at("loop_precision"), "1.0000");
+    if (row.at("lighting.revisit.sun_azimuth_delta_deg") == "0") recalled_at_zero += recall > 0 ? 1 : 0;
+  }
+  EXPECT_GE(recalled_at_zero, 2) << "under the same sun at least two modalities close a loop";
+  EXPECT_TRUE(fs::exists(out / "recall_vs_sun_azimuth_delta_deg.png"));
+  EXPECT_TRUE(fs::exists(out / "failures" / "failures.md"));
+  EXPECT_NE(ReadFile(out / "sweep.md").find("3 points: 3 complete"), std::string::npos);
+}
+
+TEST(SweepCli, EmittedJobsThroughGnuParallelAggregateToTheSweepsCsv) {
+  const fs::path a = Fresh("inproc"), b = Fresh("parallel");
+  const std::string sweep = Data("tiny_sweep.yaml");
+  const Result in_process = Shell("timeout 600 " + Cli() + " sweep " + sweep + " --jobs 2 --out " + a.string());
+  ASSERT_EQ(in_process.exit_code, 0) << in_process.output;
+  const fs::path jobs = b / "jobs.txt";
+  fs::create_directories(b);
+  const Result emit = Shell(Cli() + " sweep " + sweep + " --out " + b.string() + " --emit-jobs " + jobs.string());
+  ASSERT_EQ(emit.exit_code, 0) << emit.output;
+  std::istringstream lines(ReadFile(jobs));
+  int n = 0;
+  for (std::string l; std::getline(lines, l);) n += l.find(" run ") != std::string::npos ? 1 : 0;
+  EXPECT_EQ(n, 2) << ReadFile(jobs);
+  EXPECT_NE(ReadFile(b / "sweep.sbatch").find("#SBATCH --array=1-2"), std::string::npos);
+  const Result par = Shell("timeout 600 parallel --jobs 2 < " + jobs.string());
+  ASSERT_EQ(par.exit_code, 0) << par.output;
+  const Result agg = Shell(Cli() + " aggregate " + b.string());
+  ASSERT_EQ(agg.exit_code, 0) << agg.output;
+  const std::string csv = ReadFile(a / "sweep.csv");
+  EXPECT_EQ(ReadCsv(a / "sweep.csv").size(), 8u) << csv;
+  EXPECT_EQ(ReadFile(b / "sweep.csv"), csv) << "other processes, same points: the same bytes";
+  // Re-running the sweep resumes: nothing runs again and the table is unchanged.
+  const Result again = Shell("timeout 600 " + Cli() + " sweep " + sweep + " --jobs 2 --out " + a.string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_NE(again.output.find("2/2 done (2 skipped as complete)"), std::string::npos) << again.output;
+  EXPECT_EQ(ReadFile(a / "sweep.csv"), csv);
+}
+
+}  // namespace
