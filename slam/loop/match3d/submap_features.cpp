@@ -7,7 +7,9 @@
 #include <pcl/filters/voxel_grid.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 
 #include "slam/loop/match3d/keypoints.h"
 
@@ -128,12 +130,34 @@ void KeepFinite(const Cloud& detected, const pcl::PointCloud<pcl::ReferenceFrame
 }
 
 // The ICP copy: a coarser voxel of the feature cloud with its own normals.
-pcl::PointCloud<pcl::PointNormal>::Ptr IcpCloud(const Cloud& cloud, const Match3dConfig& config) {
-  pcl::PointCloud<pcl::PointXYZ>::Ptr xyz(new pcl::PointCloud<pcl::PointXYZ>);
-  for (const auto& p : Downsample(cloud, config.icp_voxel_m)->points) {
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) xyz->emplace_back(p.x, p.y, p.z);
+// Voxel centroids of the finite points, in voxel-key order. Our own, not pcl::VoxelGrid: run on
+// an already voxel-filtered cloud, PCL 1.13's VoxelGrid returned different points for the same
+// input from one call to the next (some with coordinates of 1e9 m), which made the ICP cloud, the
+// ICP pose and so borderline 3D loops change between runs (issue 7).
+pcl::PointCloud<pcl::PointXYZ>::Ptr VoxelCentroids(const Cloud& cloud, double leaf_m) {
+  std::map<std::array<int64_t, 3>, std::pair<Eigen::Vector3d, int>> voxels;
+  for (const auto& p : cloud.points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const Eigen::Vector3d v(p.x, p.y, p.z);
+    const std::array<int64_t, 3> key = {static_cast<int64_t>(std::floor(v.x() / leaf_m)),
+                                        static_cast<int64_t>(std::floor(v.y() / leaf_m)),
+                                        static_cast<int64_t>(std::floor(v.z() / leaf_m))};
+    auto& [sum, count] = voxels.try_emplace(key, Eigen::Vector3d::Zero(), 0).first->second;
+    sum += v;
+    ++count;
   }
-  xyz->is_dense = false;
+  pcl::PointCloud<pcl::PointXYZ>::Ptr out(new pcl::PointCloud<pcl::PointXYZ>);
+  out->reserve(voxels.size());
+  for (const auto& [key, acc] : voxels) {
+    const Eigen::Vector3d c = acc.first / acc.second;
+    out->emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()));
+  }
+  out->is_dense = false;
+  return out;
+}
+
+pcl::PointCloud<pcl::PointNormal>::Ptr IcpCloud(const Cloud& cloud, const Match3dConfig& config) {
+  const pcl::PointCloud<pcl::PointXYZ>::Ptr xyz = VoxelCentroids(cloud, config.icp_voxel_m);
   pcl::PointCloud<pcl::PointNormal>::Ptr out(new pcl::PointCloud<pcl::PointNormal>);
   if (xyz->empty()) return out;
   // One thread: a clean CI run once aborted on a NaN query point inside this (OpenMP) normal

@@ -54,10 +54,10 @@ Pair MovedPair(const Match3dConfig& config, double noise_k = 0.002) {
           ComputeSubmapFeatures(1, *moved, config), T_query_match};
 }
 
-// KNOWN FAILURE, disabled so that CI lands (2026-12-16): in one of two clean runs this aborted
-// in pcl::KdTreeFLANN::radiusSearch on a NaN point (passed in the other): some NaN point
-// reaches a radius search in match3d. Fix the filtering and enable it again (issue 7).
-TEST(Match3d, DISABLED_RecoversAKnownTransformOfANoisyCopy) {
+// Once disabled: a clean run aborted in pcl::KdTreeFLANN::radiusSearch on a NaN point. The ICP
+// cloud came from pcl::VoxelGrid, which returned garbage points now and then (see the test
+// below); with our own voxel centroids it passed 5 runs out of 5.
+TEST(Match3d, RecoversAKnownTransformOfANoisyCopy) {
   const Match3dConfig config;
   const Pair pair = MovedPair(config);
   ASSERT_GT(pair.query->size(), 20u) << "a rocky scene has curvature keypoints";
@@ -198,12 +198,11 @@ namespace {
 // A test harness must give the same answer twice: the same cloud gives bit-identical keypoints
 // and descriptors, and the same pair the same hypotheses and pose. Repeated a few times, since
 // a race or an uninitialised read shows only now and then.
-// KNOWN FAILURE, disabled so that CI lands (2026-12-16): keypoints, descriptors and Hough
-// hypotheses repeat bit for bit, but the ICP cloud of the same input does not (4175 points in
-// one call, 4174 in others; it depends on the process-global rand() state, and reseeding at the
-// start of ComputeSubmapFeatures is not enough), so the ICP pose differs by ~1e-5 and, on real
-// submaps, a borderline 3D loop is accepted in one run and rejected in the next (issue 7).
-TEST(Match3d, DISABLED_FeaturesAndMatchAreRepeatable) {
+// The same input gives the same features, ICP cloud and match, bit for bit. It failed while the
+// ICP cloud came from pcl::VoxelGrid (run on the already voxel-filtered cloud it returned
+// different points between calls, some 1e9 m away: 4175 vs 4174 points), which flipped
+// borderline 3D loops between runs (issue 7).
+TEST(Match3d, FeaturesAndMatchAreRepeatable) {
   const Match3dConfig config;
   const Cloud::Ptr scene = RockyScene(3);
   const Cloud::Ptr moved = MovedNoisy(*scene, Pose(0.25, -0.15, 0.05, 5.0 * kDeg).inverse(), 0.002, 11);
