@@ -10,6 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <csignal>
+#include <stdexcept>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -43,6 +45,30 @@ pid_t Start(const PointJob& job, const std::string& log) {
   std::fprintf(stderr, "cannot start %s: %s\n", argv[0], std::strerror(errno));
   _exit(127);
 }
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void OnInterrupt(int) { g_interrupted = 1; }
+
+/// SIGINT / SIGTERM handlers for the life of a sweep: the children run in their own process
+/// groups, so a Ctrl-C would not reach them; the loop forwards it instead.
+class InterruptGuard {
+ public:
+  InterruptGuard() {
+    g_interrupted = 0;
+    struct sigaction sa = {};
+    sa.sa_handler = OnInterrupt;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, &old_int_);
+    sigaction(SIGTERM, &sa, &old_term_);
+  }
+  ~InterruptGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+
+ private:
+  struct sigaction old_int_ = {}, old_term_ = {};
+};
 
 struct Running {
   size_t index = 0;
@@ -123,12 +149,19 @@ std::vector<PointOutcome> RunPoints(const std::vector<PointJob>& jobs, const Run
     progress.remaining_s = finished > 0 ? finished_wall_s / finished * left / std::max(1, options.jobs) : -1.0;
     if (options.progress) options.progress(progress);
   };
+  const InterruptGuard guard;
   std::vector<Running> running;
   double finished_wall_s = 0.0;
   int finished = 0;
   size_t next = 0;
   report(running, 0.0, 0);
   while (next < queue.size() || !running.empty()) {
+    if (g_interrupted) {
+      for (const Running& r : running) kill(-r.pid, SIGTERM);
+      for (const Running& r : running) waitpid(r.pid, nullptr, 0);
+      throw std::runtime_error("interrupted: " + std::to_string(running.size()) +
+                               " running points stopped; re-run the same command to resume");
+    }
     bool changed = false;
     while (next < queue.size() && static_cast<int>(running.size()) < std::max(1, options.jobs)) {
       const PointJob& job = jobs[queue[next]];
