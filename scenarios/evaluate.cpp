@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "slam/io/euroc_reader.h"
+#include "slam/io/output_writers.h"
 #include "slam/io/time_stamp.h"
 #include "slam/metrics/pose_error.h"
 
@@ -21,20 +22,6 @@ std::ifstream Open(const std::string& path) {
   std::ifstream is(path);
   if (!is) throw std::runtime_error(path + ": cannot open");
   return is;
-}
-
-// A stamp in seconds, or integer nanoseconds (16 digits or more without a decimal point).
-int64_t ParseStamp(const std::string& text, const std::string& where) {
-  if (text.find('.') == std::string::npos && text.size() >= 16) {
-    try {
-      size_t used = 0;
-      const long long ns = std::stoll(text, &used);
-      if (used == text.size()) return ns;
-    } catch (const std::exception&) {
-    }
-    throw std::runtime_error(where + ": time stamp '" + text + "' is not an integer of nanoseconds");
-  }
-  return slam::io::ParseSecondsText(text, where);
 }
 
 Eigen::Isometry3d PoseOf(double x, double y, double z, const Eigen::Quaterniond& q) {
@@ -92,34 +79,16 @@ std::vector<StampedPose> ReadKitti(const std::string& path, const std::string& d
 
 }  // namespace
 
-std::vector<StampedPose> ReadTumAnyStamp(const std::string& path) {
-  std::ifstream is = Open(path);
-  std::vector<StampedPose> poses;
-  std::string text;
-  for (int line = 1; std::getline(is, text); ++line) {
-    if (text.empty() || text[0] == '#') continue;
-    std::istringstream ss(text);
-    std::string stamp;
-    double x, y, z, qx, qy, qz, qw;
-    const std::string where = path + ":" + std::to_string(line);
-    if (!(ss >> stamp >> x >> y >> z >> qx >> qy >> qz >> qw)) {
-      throw std::runtime_error(where + ": expected 8 numbers 't x y z qx qy qz qw'");
-    }
-    poses.push_back({ParseStamp(stamp, where), PoseOf(x, y, z, Eigen::Quaterniond(qw, qx, qy, qz))});
-  }
-  return poses;
-}
-
 std::vector<StampedPose> ReadTrajectory(const std::string& path, const std::string& format,
                                         const std::string& dataset_dir) {
-  if (format == "tum") return ReadTumAnyStamp(path);
+  if (format == "tum") return slam::io::ReadTum(path);
   if (format == "euroc") return ReadEurocCsv(path);
   if (format == "kitti") return ReadKitti(path, dataset_dir);
   throw std::invalid_argument("--format: '" + format + "' is not one of tum, euroc, kitti");
 }
 
 std::vector<StampedPose> ReadDatasetGroundTruth(const std::string& dataset_dir) {
-  if (std::filesystem::exists(dataset_dir + "/groundtruth.tum")) return ReadTumAnyStamp(dataset_dir + "/groundtruth.tum");
+  if (std::filesystem::exists(dataset_dir + "/groundtruth.tum")) return slam::io::ReadTum(dataset_dir + "/groundtruth.tum");
   const slam::io::EurocDataset dataset = slam::io::EurocDataset::Open(dataset_dir);
   if (!dataset.has_ground_truth()) throw std::runtime_error(dataset_dir + ": the dataset has no ground truth");
   std::vector<StampedPose> gt;

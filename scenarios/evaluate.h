@@ -25,8 +25,6 @@ struct EvaluateOptions {
 /// rig) and returns body poses in the first body frame.
 std::vector<slam::io::StampedPose> ReadTrajectory(const std::string& path, const std::string& format,
                                                   const std::string& dataset_dir);
-/// Reads a TUM file whose stamps are seconds ("1700000000.100000000") or integer nanoseconds.
-std::vector<slam::io::StampedPose> ReadTumAnyStamp(const std::string& path);
 /// The dataset's ground truth: DIR/groundtruth.tum, else mav0/state_groundtruth_estimate0.
 std::vector<slam::io::StampedPose> ReadDatasetGroundTruth(const std::string& dataset_dir);
 

@@ -1,6 +1,7 @@
 #include "slam/io/output_writers.h"
 
 #include <cstdio>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -49,9 +50,13 @@ std::vector<StampedPose> ReadTum(const std::string& path) {
     if (!(ss >> stamp >> x >> y >> z >> qx >> qy >> qz >> qw)) {
       throw std::runtime_error(path + ":" + std::to_string(line) + ": expected 8 numbers 't x y z qx qy qz qw'");
     }
+    const Eigen::Quaterniond q(qw, qx, qy, qz);
+    if (!std::isfinite(x + y + z) || !std::isfinite(q.norm()) || q.norm() < 1e-6) {
+      throw std::runtime_error(path + ":" + std::to_string(line) + ": not a finite pose with a unit quaternion");
+    }
     StampedPose p;
-    p.t_ns = ParseSecondsText(stamp, path + ":" + std::to_string(line));
-    p.T_world_body.linear() = Eigen::Quaterniond(qw, qx, qy, qz).normalized().toRotationMatrix();
+    p.t_ns = ParseStampText(stamp, path + ":" + std::to_string(line));
+    p.T_world_body.linear() = q.normalized().toRotationMatrix();
     p.T_world_body.translation() = Eigen::Vector3d(x, y, z);
     poses.push_back(p);
   }

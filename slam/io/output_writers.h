@@ -15,7 +15,8 @@ struct StampedPose {
 
 /// TUM format: "t[s] x y z qx qy qz qw" per line, time in seconds with ns precision.
 void WriteTum(const std::string& path, const std::vector<StampedPose>& poses);
-/// Reads a TUM file back (for tests and evaluation); throws naming file and line.
+/// Reads a TUM file (ours, or another system's: stamps in seconds or integer nanoseconds);
+/// throws naming file and line for a short line, a bad stamp or a non-finite pose.
 std::vector<StampedPose> ReadTum(const std::string& path);
 
 struct ColoredPoint {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace regolith::slam::io {
 namespace {
@@ -51,6 +52,20 @@ int64_t ParseSecondsText(std::string_view text, const std::string& where) {
   if (s > (limit - f) / kNsPerS) Fail(where, text, "is out of the int64 nanosecond range");
   const int64_t ns = static_cast<int64_t>(s * kNsPerS + f);
   return negative ? -ns : ns;
+}
+
+int64_t ParseStampText(std::string_view text, const std::string& where) {
+  if (text.find('.') == std::string_view::npos && text.size() >= 16) {
+    const std::string digits(text);
+    try {
+      size_t used = 0;
+      const long long ns = std::stoll(digits, &used);
+      if (used == digits.size()) return ns;
+    } catch (const std::exception&) {
+    }
+    throw std::runtime_error(where + ": time stamp '" + digits + "' is not an integer of nanoseconds");
+  }
+  return ParseSecondsText(text, where);
 }
 
 }  // namespace regolith::slam::io

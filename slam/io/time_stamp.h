@@ -15,4 +15,8 @@ std::string SecondsText(int64_t t_ns);
 /// std::runtime_error "where: time stamp 'text' ..." on anything else or on overflow.
 int64_t ParseSecondsText(std::string_view text, const std::string& where);
 
+/// A stamp as other tools write it: seconds as ParseSecondsText reads them, or integer
+/// nanoseconds (16 digits or more, no decimal point: TUM files with EuRoC stamps).
+int64_t ParseStampText(std::string_view text, const std::string& where);
+
 }  // namespace regolith::slam::io

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "scenarios/evaluate.h"
+#include "slam/io/output_writers.h"
 #include "slam/io/time_stamp.h"
 
 namespace regolith::scenarios {
@@ -72,7 +73,7 @@ TEST(Evaluate, MalformedTrajectoryNamesFileAndLine) {
   const std::string dir = TempDir("bad");
   std::ofstream(dir + "/est.tum") << "# header\n1.0 2 3\n";
   try {
-    ReadTumAnyStamp(dir + "/est.tum");
+    slam::io::ReadTum(dir + "/est.tum");
     FAIL() << "a short line must be rejected";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("est.tum:2"), std::string::npos) << e.what();

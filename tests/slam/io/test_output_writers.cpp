@@ -49,6 +49,25 @@ TEST(OutputWriters, PlyHeaderAndSizeMatchThePoints) {
   EXPECT_EQ(std::filesystem::file_size(path), header_bytes + 2 * (3 * sizeof(float) + 3));
 }
 
+TEST(OutputWriters, TumReadsNanosecondStampsAndRejectsNonFinitePoses) {
+  const std::string path = ::testing::TempDir() + "/other_system.tum";
+  std::ofstream(path) << "1700000000100000000 1 2 3 0 0 0 2\n1700000000.2 1 2 3 0 0 0 1\n";
+  const auto poses = ReadTum(path);
+  ASSERT_EQ(poses.size(), 2u);
+  EXPECT_EQ(poses[0].t_ns, 1700000000100000000) << "integer nanoseconds, as EuRoC stamps";
+  EXPECT_EQ(poses[1].t_ns, 1700000000200000000);
+  EXPECT_TRUE(poses[0].T_world_body.linear().isIdentity(1e-12)) << "the quaternion is normalised";
+  for (const char* bad : {"1.0 nan 0 0 0 0 0 1\n", "1.0 0 0 0 0 0 0 0\n"}) {  // NaN, zero quaternion
+    std::ofstream(path) << "0.5 0 0 0 0 0 0 1\n" << bad;
+    try {
+      ReadTum(path);
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("other_system.tum:2: "), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(OutputWriters, UnwritablePathIsNamed) {
   EXPECT_THROW(WriteTum("/nonexistent/dir/t.tum", {}), std::runtime_error);
   EXPECT_THROW(WritePly("/nonexistent/dir/c.ply", {}), std::runtime_error);
