@@ -63,6 +63,11 @@ Vocabulary::Vocabulary(int k, int levels, Weighting weighting, Scoring scoring, 
   }
 }
 
+// Cloned for CPUs with POPCNT (every x86-64 since 2008): Debian builds for the x86-64 baseline,
+// where __builtin_popcountll is a library call; the loader picks the clone at start-up.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("popcnt", "default")))
+#endif
 uint32_t Vocabulary::WordOf(const Descriptor& d, int level, uint32_t* node_at_level) const {
   uint32_t node = 0;
   if (node_at_level) *node_at_level = 0;
@@ -82,14 +87,56 @@ uint32_t Vocabulary::WordOf(const Descriptor& d, int level, uint32_t* node_at_le
   return static_cast<uint32_t>(node_word_[node]);
 }
 
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("popcnt", "default")))
+#endif
+void Vocabulary::WordsOf(const Descriptor* d, size_t n, int level, uint32_t* words, uint32_t* nodes_at_level) const {
+  constexpr size_t kBatch = 16;
+  for (size_t begin = 0; begin < n; begin += kBatch) {
+    const size_t m = std::min(kBatch, n - begin);
+    uint32_t node[kBatch] = {};
+    uint32_t at_level[kBatch] = {};
+    size_t active = m;
+    while (active > 0) {
+      for (size_t i = 0; i < m; ++i) {  // the next block of siblings of every unfinished descent
+        if (node_word_[node[i]] >= 0) continue;
+        const char* block = reinterpret_cast<const char*>(&child_descriptors_[child_begin_[node[i]]]);
+        const size_t bytes = (child_begin_[node[i] + 1] - child_begin_[node[i]]) * sizeof(Descriptor);
+        for (size_t offset = 0; offset < bytes; offset += 64) __builtin_prefetch(block + offset);
+      }
+      for (size_t i = 0; i < m; ++i) {
+        if (node_word_[node[i]] >= 0) continue;
+        const Descriptor& q = d[begin + i];
+        uint32_t best = child_begin_[node[i]];
+        int best_distance = Hamming(q, child_descriptors_[best]);
+        for (uint32_t c = best + 1; c < child_begin_[node[i] + 1]; ++c) {
+          const int distance = Hamming(q, child_descriptors_[c]);
+          if (distance < best_distance) {
+            best_distance = distance;
+            best = c;
+          }
+        }
+        node[i] = children_[best];
+        if (level_[node[i]] <= level) at_level[i] = node[i];
+        if (node_word_[node[i]] >= 0) --active;
+      }
+    }
+    for (size_t i = 0; i < m; ++i) {
+      words[begin + i] = static_cast<uint32_t>(node_word_[node[i]]);
+      if (nodes_at_level) nodes_at_level[begin + i] = at_level[i];
+    }
+  }
+}
+
 BowVector Vocabulary::Transform(const std::vector<Descriptor>& features, FeatureVector* direct, int direct_level) const {
   const bool accumulate = weighting_ == Weighting::kTfIdf || weighting_ == Weighting::kTf;
+  std::vector<uint32_t> word_of(features.size()), node_of(direct ? features.size() : 0);
+  WordsOf(features.data(), features.size(), direct_level, word_of.data(), direct ? node_of.data() : nullptr);
   std::vector<std::pair<uint32_t, uint32_t>> words(features.size());  // (word, feature)
   std::vector<std::pair<uint32_t, uint32_t>> nodes(direct ? features.size() : 0);  // (node, feature)
   for (size_t i = 0; i < features.size(); ++i) {
-    uint32_t node = 0;
-    words[i] = {WordOf(features[i], direct_level, direct ? &node : nullptr), static_cast<uint32_t>(i)};
-    if (direct) nodes[i] = {node, static_cast<uint32_t>(i)};
+    words[i] = {word_of[i], static_cast<uint32_t>(i)};
+    if (direct) nodes[i] = {node_of[i], static_cast<uint32_t>(i)};
   }
   std::sort(words.begin(), words.end());
   BowVector v;

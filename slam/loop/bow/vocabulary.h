@@ -49,6 +49,10 @@ class Vocabulary {
   /// index at `direct_level`.
   BowVector Transform(const std::vector<Descriptor>& features, FeatureVector* direct = nullptr,
                       int direct_level = 0) const;
+  /// WordOf for n descriptors at once: words[i] (and nodes_at_level[i] when not null). The
+  /// descents are interleaved so that each level's child blocks are prefetched for the whole
+  /// batch before any is compared: the tree does not fit the cache, and this hides the misses.
+  void WordsOf(const Descriptor* d, size_t n, int level, uint32_t* words, uint32_t* nodes_at_level) const;
   /// Sets a word's weight (the trainer's IDF pass).
   void SetWordWeight(uint32_t word, float weight) { nodes_[word_node_[word]].weight = weight; }
 

@@ -70,6 +70,19 @@ TEST(BowTraining, WordIsTheLeafReachedByDescendingTheTree) {
   }
 }
 
+TEST(BowTraining, BatchedDescentEqualsOneAtATime) {
+  const Vocabulary v = Train(5, 4, 4);
+  const auto image = testing::ClusteredImages(1, 237, 300, 7).front();  // not a multiple of the batch
+  std::vector<uint32_t> words(image.size()), nodes(image.size());
+  v.WordsOf(image.data(), image.size(), 2, words.data(), nodes.data());
+  for (size_t i = 0; i < image.size(); ++i) {
+    uint32_t node = 0;
+    EXPECT_EQ(words[i], v.WordOf(image[i], 2, &node)) << "feature " << i;
+    EXPECT_EQ(nodes[i], node) << "feature " << i;
+    EXPECT_EQ(v.WordNode(words[i]), DescendByHand(v, image[i])) << "feature " << i;
+  }
+}
+
 TEST(BowTraining, CentroidsAreMajorityBits) {
   const Descriptor a{0b1011, 0, 0, ~0ull}, b{0b0011, 0, 1, ~0ull}, c{0b0001, 0, 1, 0};
   const Descriptor m = MajorityBits({&a, &b, &c});
