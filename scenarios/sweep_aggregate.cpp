@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -175,12 +176,20 @@ std::string SweepCsv(const Sweep& s, const std::vector<Row>& rows) {
 
 struct Stat {
   int n = 0;
-  double sum = 0.0, min = 0.0, max = 0.0;
+  double sum = 0.0, sum2 = 0.0, min = 0.0, max = 0.0;
   void Add(double v) {
     min = n ? std::min(min, v) : v;
     max = n ? std::max(max, v) : v;
     sum += v;
+    sum2 += v * v;
     ++n;
+  }
+  /// Standard error of the mean (sample standard deviation / sqrt(n)); 0 for one point.
+  std::string StdError() const {
+    if (n == 0) return "";
+    if (n == 1) return Fixed(0.0);
+    const double mean = sum / n, var = std::max(0.0, (sum2 - n * mean * mean) / (n - 1));
+    return Fixed(std::sqrt(var / n));
   }
   std::string Mean() const { return n ? Fixed(sum / n) : ""; }
   std::string Min() const { return n ? Fixed(min) : ""; }
@@ -210,7 +219,7 @@ std::map<std::string, Curve> Curves(const std::vector<Row>& rows, size_t axis) {
 std::string CurvesCsv(const Sweep& s, const std::vector<Row>& rows) {
   std::ostringstream out;
   out << "axis,value,strategy,points,recall_points,recall_mean,recall_min,recall_max,precision_points,"
-         "precision_mean,precision_min,precision_max,false_constraints\n";
+         "precision_mean,precision_min,precision_max,false_constraints,recall_stderr,precision_stderr\n";
   for (size_t a = 0; a < s.axis_keys.size(); ++a) {
     const auto curves = Curves(rows, a);
     for (const std::string& value : s.axis_values[a]) {
@@ -220,7 +229,7 @@ std::string CurvesCsv(const Sweep& s, const std::vector<Row>& rows) {
         out << CsvField(s.axis_keys[a]) << "," << CsvField(value) << "," << strategy << "," << c.points << ","
             << c.recall.n << "," << c.recall.Mean() << "," << c.recall.Min() << "," << c.recall.Max() << ","
             << c.precision.n << "," << c.precision.Mean() << "," << c.precision.Min() << "," << c.precision.Max()
-            << "," << c.false_constraints << "\n";
+            << "," << c.false_constraints << "," << c.recall.StdError() << "," << c.precision.StdError() << "\n";
       }
     }
   }
@@ -335,7 +344,7 @@ void WriteSweepMarkdown(const std::string& out_dir, const SweepAggregate& a) {
      << "Base scenario `" << s.spec.value("base", "") << "`, sweep file `" << s.spec.value("file", "") << "`. "
      << a.points << " points: " << a.complete << " complete, " << a.failed << " failed, " << a.missing
      << " missing. Per point and strategy: `sweep.csv`; the curves below: `curves.csv` (mean over the points "
-        "with that value, the band spans their min and max); timings: `timings.csv`.\n\n";
+        "with that value, error bars one standard error of that mean); timings: `timings.csv`.\n\n";
   for (const std::string& line : a.incomplete) md << "- " << line << "\n";
   if (!a.incomplete.empty()) md << "\n";
   md << "Failure cases: [failures/failures.md](failures/failures.md) (" << a.failure_cases << ").\n\n";
@@ -350,15 +359,15 @@ void WriteSweepMarkdown(const std::string& out_dir, const SweepAggregate& a) {
   std::ifstream curves(dir / "curves.csv");
   std::string line;
   std::getline(curves, line);
-  md << "## Curves\n\n| axis | value | strategy | points | recall mean | min | max | precision mean | false |\n"
-        "|---|---|---|---|---|---|---|---|---|\n";
+  md << "## Curves\n\n| axis | value | strategy | points | recall mean | ± s.e. | min | max | precision mean | false |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   while (std::getline(curves, line)) {
     std::vector<std::string> f;
     std::stringstream ss(line);
     for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    f.resize(13);
-    md << "| " << f[0] << " | " << f[1] << " | " << f[2] << " | " << f[3] << " | " << f[5] << " | " << f[6] << " | "
-       << f[7] << " | " << f[9] << " | " << f[12] << " |\n";
+    f.resize(15);
+    md << "| " << f[0] << " | " << f[1] << " | " << f[2] << " | " << f[3] << " | " << f[5] << " | " << f[13] << " | "
+       << f[6] << " | " << f[7] << " | " << f[9] << " | " << f[12] << " |\n";
   }
   WriteFile(dir / "sweep.md", md.str());
 }

@@ -5,7 +5,7 @@
 //                    recall, precision, false constraints, candidate recall, RMSE pos, n_matches.
 //                    Deterministic: no timings, fixed formatting, the grid's order.
 //   OUT/curves.csv   per axis value and strategy, over the seeds and the other axes: how many
-//                    points, mean / min / max recall and precision (what the plots draw).
+//                    points, mean / min / max / standard error of recall and precision (the plots).
 //   OUT/timings.csv  per point: status, the stage timings of its report.json [s].
 //   OUT/failures/failures.md   every point's failure cases in one table with thumbnails, false
 //                    constraints first, then misses by decreasing overlap.

@@ -6,7 +6,7 @@ usage: plot_sweep.py OUT
 Writes into OUT, per grid axis (LABEL = the last part of the axis key):
   recall_vs_LABEL.png     loop recall against the axis value, one curve per modality (3D, KF,
                           3D+KF): the mean over the points with that value (seeds, other axes),
-                          the band spans their min and max; the count of points under each value
+                          error bars one standard error of it; the count of points under each value
   precision_vs_LABEL.png  loop precision on the same axis (it should stay at 1)
 """
 import csv
@@ -50,22 +50,21 @@ def plot_axis(rows, key, values, out, what):
     drawn = False
     for strategy in ("3d", "kf", "both"):
         by_value = {r["value"]: r for r in rows if r["strategy"] == strategy}
-        px, mean, lo, hi = [], [], [], []
+        px, mean, err = [], [], []
         for x, v in zip(xs, values):
             r = by_value.get(v)
             if r is None or r[what + "_mean"] == "":
                 continue
             px.append(x + STYLES[strategy][2] * 0.008 * span)  # equal curves stay visible
             mean.append(float(r[what + "_mean"]))
-            lo.append(float(r[what + "_min"]))
-            hi.append(float(r[what + "_max"]))
+            err.append(float(r.get(what + "_stderr") or 0.0))
         if not px:
             continue
         drawn = True
         colour = COLOURS[strategy]
         line, marker, _ = STYLES[strategy]
-        ax.plot(px, mean, linestyle=line, marker=marker, color=colour, label=LABELS[strategy], linewidth=2)
-        ax.fill_between(px, lo, hi, color=colour, alpha=0.15)
+        ax.errorbar(px, mean, yerr=err, linestyle=line, marker=marker, color=colour, label=LABELS[strategy],
+                    linewidth=2, capsize=4)
     if not drawn:
         plt.close(fig)
         return False
@@ -79,7 +78,7 @@ def plot_axis(rows, key, values, out, what):
     ax.set_xticklabels(values)
     ax.set_xlabel(NAMES.get(label_of(key), key))
     ax.set_ylabel("loop " + what)
-    ax.set_title("loop %s vs. %s (mean, band: min-max over seeds)" % (what, label_of(key)))
+    ax.set_title("loop %s vs. %s (mean over seeds, bars: 1 standard error)" % (what, label_of(key)))
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best")
     fig.tight_layout()

@@ -279,11 +279,11 @@ TEST(SweepAggregateTest, TablesFromPointFoldersWithMissingAndFailedPoints) {
   EXPECT_EQ(rows[5], "sun_azimuth_delta_deg_90__seed_1,90,1,kf,timed_out,,,,,,,,,,");
   EXPECT_EQ(rows[7], "sun_azimuth_delta_deg_90__seed_2,90,2,kf,missing,,,,,,,,,,");
   const std::string curves = ReadFile(out / "curves.csv");
-  EXPECT_NE(curves.find("lighting.revisit.sun_azimuth_delta_deg,0,kf,2,2,0.7500,0.5000,1.0000,2,1.0000,1.0000,1.0000,0\n"),
+  EXPECT_NE(curves.find("lighting.revisit.sun_azimuth_delta_deg,0,kf,2,2,0.7500,0.5000,1.0000,2,1.0000,1.0000,1.0000,0,0.2500,0.0000\n"),
             std::string::npos) << curves;
-  EXPECT_NE(curves.find("lighting.revisit.sun_azimuth_delta_deg,0,both,2,1,1.0000,1.0000,1.0000,1,0.8000,0.8000,0.8000,1\n"),
+  EXPECT_NE(curves.find("lighting.revisit.sun_azimuth_delta_deg,0,both,2,1,1.0000,1.0000,1.0000,1,0.8000,0.8000,0.8000,1,0.0000,0.0000\n"),
             std::string::npos) << curves;
-  EXPECT_NE(curves.find("lighting.revisit.sun_azimuth_delta_deg,90,kf,0,0,,,,0,,,,0\n"), std::string::npos) << curves;
+  EXPECT_NE(curves.find("lighting.revisit.sun_azimuth_delta_deg,90,kf,0,0,,,,0,,,,0,,\n"), std::string::npos) << curves;
   // The failure index: the false constraint first, then the misses by decreasing overlap.
   const std::string failures = ReadFile(out / "failures" / "failures.md");
   const size_t f = failures.find("both_q4_m0"), m9 = failures.find("kf_q5_m2"), m5 = failures.find("kf_q3_m1");
