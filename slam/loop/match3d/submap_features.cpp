@@ -4,7 +4,6 @@
 #include <pcl/features/board.h>
 #include <pcl/features/normal_3d_omp.h>
 #include <pcl/features/shot_omp.h>
-#include <pcl/filters/voxel_grid.h>
 
 #include <algorithm>
 #include <array>
@@ -16,25 +15,52 @@
 namespace regolith::slam {
 namespace {
 
+struct VoxelSum {
+  Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+  Eigen::Vector3d rgb = Eigen::Vector3d::Zero();
+  int count = 0;
+};
+
+// The finite points of `cloud` summed per voxel of `leaf_m`, in voxel-key order. Our own, not
+// pcl::VoxelGrid: PCL 1.13's VoxelGrid returned different points for the same input from one
+// call to the next (some with coordinates of 1e9 m), which made features, ICP poses and so
+// borderline 3D loops change between runs (issue 7).
+std::map<std::array<int64_t, 3>, VoxelSum> Voxelize(const Cloud& cloud, double leaf_m) {
+  std::map<std::array<int64_t, 3>, VoxelSum> voxels;
+  for (const auto& p : cloud.points) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
+    const Eigen::Vector3d v(p.x, p.y, p.z);
+    const std::array<int64_t, 3> key = {static_cast<int64_t>(std::floor(v.x() / leaf_m)),
+                                        static_cast<int64_t>(std::floor(v.y() / leaf_m)),
+                                        static_cast<int64_t>(std::floor(v.z() / leaf_m))};
+    VoxelSum& sum = voxels[key];
+    sum.xyz += v;
+    sum.rgb += Eigen::Vector3d(p.r, p.g, p.b);
+    ++sum.count;
+  }
+  return voxels;
+}
+
 // Finite points, voxel-averaged when leaf_m > 0 (colour averaged too: grey stays grey).
 Cloud::Ptr Downsample(const Cloud& cloud, double leaf_m) {
-  Cloud::Ptr finite(new Cloud);
-  finite->reserve(cloud.size());
-  for (const auto& p : cloud.points) {
-    if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(p);
-  }
-  finite->is_dense = false;
-  if (leaf_m <= 0.0 || finite->empty()) return finite;
   Cloud::Ptr out(new Cloud);
-  pcl::VoxelGrid<pcl::PointXYZRGB> grid;
-  grid.setInputCloud(finite);
-  grid.setLeafSize(leaf_m, leaf_m, leaf_m);
-  grid.filter(*out);
-  // PCL 1.13's SHOTColorEstimation::RGB2CIELAB indexes its 4000-entry XYZ→Lab table with
-  // int(Y·4000), which is 4000 for pure white: one past the end. Clamp the grey to 254.
-  for (auto& p : out->points) p.r = std::min<uint8_t>(p.r, 254), p.g = std::min<uint8_t>(p.g, 254), p.b = std::min<uint8_t>(p.b, 254);
   // Not dense: PCL then checks every point for finiteness before it searches around it (a
   // dense cloud skips that check, and a NaN reaching KdTreeFLANN aborts the process).
+  out->is_dense = false;
+  if (leaf_m <= 0.0) {
+    for (const auto& p : cloud.points)
+      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) out->push_back(p);
+    return out;
+  }
+  for (const auto& [key, sum] : Voxelize(cloud, leaf_m)) {
+    const Eigen::Vector3d c = sum.xyz / sum.count;
+    // PCL 1.13's SHOTColorEstimation::RGB2CIELAB indexes its 4000-entry XYZ→Lab table with
+    // int(Y·4000), which is 4000 for pure white: one past the end. Clamp the grey to 254.
+    const Eigen::Vector3d rgb = (sum.rgb / sum.count).array().round().min(254.0);
+    pcl::PointXYZRGB p(static_cast<uint8_t>(rgb.x()), static_cast<uint8_t>(rgb.y()), static_cast<uint8_t>(rgb.z()));
+    p.x = static_cast<float>(c.x()), p.y = static_cast<float>(c.y()), p.z = static_cast<float>(c.z());
+    out->push_back(p);
+  }
   out->is_dense = false;
   return out;
 }
@@ -130,26 +156,11 @@ void KeepFinite(const Cloud& detected, const pcl::PointCloud<pcl::ReferenceFrame
 }
 
 // The ICP copy: a coarser voxel of the feature cloud with its own normals.
-// Voxel centroids of the finite points, in voxel-key order. Our own, not pcl::VoxelGrid: run on
-// an already voxel-filtered cloud, PCL 1.13's VoxelGrid returned different points for the same
-// input from one call to the next (some with coordinates of 1e9 m), which made the ICP cloud, the
-// ICP pose and so borderline 3D loops change between runs (issue 7).
+// Voxel centroids of the finite points (positions only), in voxel-key order.
 pcl::PointCloud<pcl::PointXYZ>::Ptr VoxelCentroids(const Cloud& cloud, double leaf_m) {
-  std::map<std::array<int64_t, 3>, std::pair<Eigen::Vector3d, int>> voxels;
-  for (const auto& p : cloud.points) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) continue;
-    const Eigen::Vector3d v(p.x, p.y, p.z);
-    const std::array<int64_t, 3> key = {static_cast<int64_t>(std::floor(v.x() / leaf_m)),
-                                        static_cast<int64_t>(std::floor(v.y() / leaf_m)),
-                                        static_cast<int64_t>(std::floor(v.z() / leaf_m))};
-    auto& [sum, count] = voxels.try_emplace(key, Eigen::Vector3d::Zero(), 0).first->second;
-    sum += v;
-    ++count;
-  }
   pcl::PointCloud<pcl::PointXYZ>::Ptr out(new pcl::PointCloud<pcl::PointXYZ>);
-  out->reserve(voxels.size());
-  for (const auto& [key, acc] : voxels) {
-    const Eigen::Vector3d c = acc.first / acc.second;
+  for (const auto& [key, sum] : Voxelize(cloud, leaf_m)) {
+    const Eigen::Vector3d c = sum.xyz / sum.count;
     out->emplace_back(static_cast<float>(c.x()), static_cast<float>(c.y()), static_cast<float>(c.z()));
   }
   out->is_dense = false;

@@ -72,7 +72,7 @@ std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& path) {
 
 TEST(SweepCli, QuickSunSweepOfThreePointsClosesLoopsWithPrecisionOne) {
   const fs::path out = Fresh("sun");
-  const Result r = Shell("timeout 1500 " + Cli() + " sweep " + Data("sun_sweep_ci.yaml") + " --quick --jobs 2 --out " +
+  const Result r = Shell("timeout 840 " + Cli() + " sweep " + Data("sun_sweep_ci.yaml") + " --quick --jobs 2 --out " +
                          out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto rows = ReadCsv(out / "sweep.csv");
