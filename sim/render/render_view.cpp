@@ -170,7 +170,7 @@ void ShadePacket(const ViewShading& sh, const RayPacket16& rays, const HitPacket
     if (shadow.valid[i] && !occluded[i]) radiance[i] += direct[i];
 }
 
-void WriteTruth(const RayPacket16& rays, const HitPacket16& hits, const PacketPixels& px, RadianceView* out) {
+void WriteTruth(const HitPacket16& hits, const PacketPixels& px, RadianceView* out) {
   for (int i = 0; i < kPacketSize; ++i) {
     if (!px.valid[i]) continue;
     const bool hit = hits.semantic[i] != 0;
@@ -195,7 +195,7 @@ void TraceTile(const ViewShading& sh, const PinholeCamera& cam, const Eigen::Mat
     for (int s = 0; s < n_total; ++s) {
       MakePrimary(sh, cam, R, o, s, px, &rays);
       sh.scene->Intersect16(rays, &hits, true);
-      if ((centre_shaded && s == 0) || s == sh.shading_samples) WriteTruth(rays, hits, px, out);
+      if ((centre_shaded && s == 0) || s == sh.shading_samples) WriteTruth(hits, px, out);
       if (s >= sh.shading_samples) continue;
       float radiance[kPacketSize];
       ShadePacket(sh, rays, hits, px, s, footprint_per_depth, radiance);

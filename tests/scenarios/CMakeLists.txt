@@ -1,4 +1,7 @@
 regolith_test(test_scenarios WHOLE LABEL scenario DEPS regolith_scenarios)
+# One process for many scenario tests: 176-424 s alone, 822 s once on a loaded machine, so more
+# than ctest's --timeout 900 of tools/test leaves.
+set_tests_properties(test_scenarios PROPERTIES TIMEOUT 1800)
 
 # The 3D matcher on real submaps of a simulated revisit (not a test; run by hand or `regolith bench`).
 if(REGOLITH_BUILD_BENCHMARKS)

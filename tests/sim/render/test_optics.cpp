@@ -130,7 +130,7 @@ TEST(AutoExposure, FollowsTheMeterWithItsTimeConstant) {
 }
 
 TEST(MotionBlur, BlurredRenderKeepsTheMidExposureDepthAndSemantics) {
-  terrain::Terrain t = testing::MakeTerrain(10.0, 0.05, [](double x, double y) { return 0.05 * std::sin(2 * x); });
+  terrain::Terrain t = testing::MakeTerrain(10.0, 0.05, [](double x, double /*y*/) { return 0.05 * std::sin(2 * x); });
   terrain::AlbedoConfig ac;
   t.albedo = terrain::AlbedoField(ac, 5);
   RenderConfig config;
