@@ -54,17 +54,17 @@ std::vector<SweepAxis> ParseGrid(MapReader m) {
   return axes;
 }
 
-std::vector<uint64_t> ParseSeeds(MapReader& m) {
+/// `seeds:` as a list into spec->seeds, or as a count into spec->seed_count.
+void ParseSeeds(MapReader& m, SweepSpec* spec) {
   const YAML::Node node = m.Raw("seeds");
-  if (!node.IsDefined()) return {};
-  std::vector<uint64_t> seeds;
-  if (node.IsScalar()) {  // a count: filled in from the base seed by ExpandSweep
-    int count = 0;
-    m.Get("seeds", &count, Bound::Closed(1, 1000));
-    seeds.assign(static_cast<size_t>(count), 0);
-    seeds[0] = ~uint64_t{0};  // marker: "count", resolved against the base seed
-    return seeds;
+  if (!node.IsDefined()) return;
+  spec->seeds.clear();
+  spec->seed_count = 0;
+  if (node.IsScalar()) {  // a count: resolved against the base seed by ExpandSweep
+    m.Get("seeds", &spec->seed_count, Bound::Closed(1, 1000));
+    return;
   }
+  std::vector<uint64_t>& seeds = spec->seeds;
   for (const std::string& text : ScalarList(m, node, "seeds")) {
     char* end = nullptr;
     errno = 0;
@@ -73,7 +73,6 @@ std::vector<uint64_t> ParseSeeds(MapReader& m) {
       m.Fail("seeds", "'" + text + "' is not a seed (a non-negative integer)");
     seeds.push_back(v);
   }
-  return seeds;
 }
 
 void ParseRunKeys(MapReader& m, SweepSpec* spec) {
@@ -249,20 +248,20 @@ SweepSpec ParseSweepText(const std::string& text, const std::string& file, bool 
   if (base.empty()) m.FailHere("missing key 'base' (the base scenario file, relative to this file)");
   spec.base = fs::path(base).is_absolute() ? base : (fs::path(file).parent_path() / base).lexically_normal().string();
   spec.axes = ParseGrid(m.Child("grid"));
-  spec.seeds = ParseSeeds(m);
+  ParseSeeds(m, &spec);
   ParseRunKeys(m, &spec);
   MapReader q = m.Child("quick");
   if (quick && !m.Has("quick"))
     throw ScenarioError(file + ": the quick form was asked for (--quick) but the file has no 'quick:' block");
   if (quick) {
     if (q.Has("grid")) spec.axes = ParseGrid(q.Child("grid"));
-    if (q.Has("seeds")) spec.seeds = ParseSeeds(q);
+    ParseSeeds(q, &spec);
     ParseRunKeys(q, &spec);
     q.Finish();
   }
   m.Finish();
   for (const SweepAxis& axis : spec.axes) {
-    if (axis.key == "seed" && !spec.seeds.empty())
+    if (axis.key == "seed" && (!spec.seeds.empty() || spec.seed_count > 0))
       m.Fail("seeds", "the grid already sweeps 'seed': give one or the other");
   }
   return spec;
@@ -275,9 +274,9 @@ SweepSpec LoadSweep(const std::string& path, bool quick) {
 std::vector<SweepPoint> ExpandSweep(const SweepSpec& spec) {
   const std::string base_text = ReadText(spec.base, "base scenario (" + spec.file + ": base)");
   std::vector<uint64_t> seeds = spec.seeds;
-  if (!seeds.empty() && seeds[0] == ~uint64_t{0}) {  // a count: the base seed and the ones after it
+  if (spec.seed_count > 0) {  // the base seed and the ones after it
     const Scenario base = ParseScenarioTree(ScenarioTree(base_text, spec.base, spec.quick), spec.base, spec.quick);
-    for (size_t i = 0; i < seeds.size(); ++i) seeds[i] = base.seed + i;
+    for (int i = 0; i < spec.seed_count; ++i) seeds.push_back(base.seed + static_cast<uint64_t>(i));
   }
   std::vector<SweepPoint> points;
   std::vector<size_t> index(spec.axes.size(), 0);

@@ -40,6 +40,8 @@ struct SweepSpec {
   std::string base;                  ///< the base scenario file, as a path usable from here
   std::vector<SweepAxis> axes;       ///< outermost first
   std::vector<uint64_t> seeds;       ///< master seeds per point; empty = the base's own seed
+  int seed_count = 0;                ///< `seeds: N`: the base seed and the N − 1 after it
+                                     ///< (ExpandSweep resolves it; then `seeds` is empty)
   std::string strategies = "none,3d,kf,both";  ///< comma-separated, for `regolith run`
   double timeout_s = 3600.0;         ///< wall-time limit of one point [s]
   bool quick = false;                ///< the base's quick form and the sweep's `quick:` block
