@@ -1,12 +1,8 @@
 // Scenario loading: file -> YAML (quick overrides merged) -> Scenario.
 #include "scenarios/scenario_yaml.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
-
 #include "scenarios/scenario_sections.h"
+#include "scenarios/text_file.h"
 
 namespace regolith::scenarios {
 namespace {
@@ -100,13 +96,7 @@ Scenario ParseScenarioText(const std::string& text, const std::string& file,
 }
 
 Scenario LoadScenario(const std::string& path, const LoadOptions& options) {
-  std::ifstream in(path);
-  if (!in) {
-    throw ScenarioError(path + ": cannot open scenario file (" + std::strerror(errno) + ")");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return ParseScenarioText(text.str(), path, options);
+  return ParseScenarioText(ReadTextFile(path, "scenario file"), path, options);
 }
 
 }  // namespace regolith::scenarios

@@ -7,27 +7,18 @@
 
 #include <cerrno>
 #include <cmath>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "scenarios/scenario_yaml.h"
+#include "scenarios/text_file.h"
 #include "scenarios/yaml_reader.h"
 
 namespace regolith::scenarios {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadText(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw ScenarioError(path + ": cannot open " + what + " (" + std::strerror(errno) + ")");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::vector<std::string> ScalarList(const MapReader& m, const YAML::Node& node, const std::string& key) {
   if (!node.IsSequence() || node.size() == 0) m.Fail(key, "must be a non-empty list of values");
@@ -213,18 +204,6 @@ SweepPoint MakePoint(const SweepSpec& spec, const std::string& base_text, const 
   return p;
 }
 
-void WriteText(const fs::path& path, const std::string& text) {
-  if (fs::exists(path)) {  // unchanged files keep their time: PointComplete compares it with the report's
-    std::ifstream in(path);
-    std::stringstream old;
-    old << in.rdbuf();
-    if (old.str() == text) return;
-  }
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
-}
-
 }  // namespace
 
 SweepSpec ParseSweepText(const std::string& text, const std::string& file, bool quick) {
@@ -268,11 +247,11 @@ SweepSpec ParseSweepText(const std::string& text, const std::string& file, bool 
 }
 
 SweepSpec LoadSweep(const std::string& path, bool quick) {
-  return ParseSweepText(ReadText(path, "sweep file"), path, quick);
+  return ParseSweepText(ReadTextFile(path, "sweep file"), path, quick);
 }
 
 std::vector<SweepPoint> ExpandSweep(const SweepSpec& spec) {
-  const std::string base_text = ReadText(spec.base, "base scenario (" + spec.file + ": base)");
+  const std::string base_text = ReadTextFile(spec.base, "base scenario (" + spec.file + ": base)");
   std::vector<uint64_t> seeds = spec.seeds;
   if (spec.seed_count > 0) {  // the base seed and the ones after it
     const Scenario base = ParseScenarioTree(ScenarioTree(base_text, spec.base, spec.quick), spec.base, spec.quick);
@@ -320,10 +299,10 @@ void WriteSweepPoints(const SweepSpec& spec, const std::vector<SweepPoint>& poin
     std::error_code ec;
     fs::create_directories(folder, ec);
     if (ec) throw std::runtime_error("cannot create " + folder.string() + ": " + ec.message());
-    WriteText(folder / "scenario.yaml", p.scenario_yaml);
-    WriteText(folder / "point.json", pj.dump(1) + "\n");
+    WriteTextFile((folder / "scenario.yaml").string(), p.scenario_yaml);
+    WriteTextFile((folder / "point.json").string(), pj.dump(1) + "\n");
   }
-  WriteText(fs::path(dir) / "sweep.json", j.dump(1) + "\n");
+  WriteTextFile((fs::path(dir) / "sweep.json").string(), j.dump(1) + "\n");
 }
 
 }  // namespace regolith::scenarios

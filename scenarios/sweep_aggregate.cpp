@@ -13,6 +13,7 @@
 #include <stdexcept>
 
 #include "scenarios/sweep_runner.h"
+#include "scenarios/text_file.h"
 
 namespace regolith::scenarios {
 namespace {
@@ -105,8 +106,7 @@ Sweep ReadSweep(const fs::path& dir) {
 
 void ReadPoint(const fs::path& dir, Point* p) {
   const fs::path folder = dir / "points" / p->name;
-  if (fs::exists(folder / "scenario.yaml") && PointComplete(folder.string())) {
-    p->report = ReadJson(folder / "report.json", false);
+  if (fs::exists(folder / "scenario.yaml") && PointComplete(folder.string(), &p->report)) {
     p->status = "ok";
     return;
   }
@@ -143,12 +143,6 @@ Row MakeRow(const Point& p, const std::string& strategy) {
   r.n_matches = s.value("n_matches", 0);
   r.rmse_pos_m = s.value("rmse_pos_m", 0.0);
   return r;
-}
-
-void WriteFile(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
 std::string SweepCsv(const Sweep& s, const std::vector<Row>& rows) {
@@ -216,24 +210,52 @@ std::map<std::string, Curve> Curves(const std::vector<Row>& rows, size_t axis) {
   return curves;
 }
 
-std::string CurvesCsv(const Sweep& s, const std::vector<Row>& rows) {
-  std::ostringstream out;
-  out << "axis,value,strategy,points,recall_points,recall_mean,recall_min,recall_max,precision_points,"
-         "precision_mean,precision_min,precision_max,false_constraints,recall_stderr,precision_stderr\n";
+struct CurveRow {  ///< one axis value and strategy
+  std::string axis, value, strategy;
+  Curve curve;
+};
+
+/// Every axis value and strategy in the grid's order, with its curve point.
+std::vector<CurveRow> CurveRows(const Sweep& s, const std::vector<Row>& rows) {
+  std::vector<CurveRow> out;
   for (size_t a = 0; a < s.axis_keys.size(); ++a) {
     const auto curves = Curves(rows, a);
     for (const std::string& value : s.axis_values[a]) {
       for (const std::string& strategy : s.strategies) {
         const auto it = curves.find(value + "\n" + strategy);
-        const Curve c = it == curves.end() ? Curve{} : it->second;
-        out << CsvField(s.axis_keys[a]) << "," << CsvField(value) << "," << strategy << "," << c.points << ","
-            << c.recall.n << "," << c.recall.Mean() << "," << c.recall.Min() << "," << c.recall.Max() << ","
-            << c.precision.n << "," << c.precision.Mean() << "," << c.precision.Min() << "," << c.precision.Max()
-            << "," << c.false_constraints << "," << c.recall.StdError() << "," << c.precision.StdError() << "\n";
+        out.push_back({s.axis_keys[a], value, strategy, it == curves.end() ? Curve{} : it->second});
       }
     }
   }
+  return out;
+}
+
+std::string CurvesCsv(const std::vector<CurveRow>& rows) {
+  std::ostringstream out;
+  out << "axis,value,strategy,points,recall_points,recall_mean,recall_min,recall_max,precision_points,"
+         "precision_mean,precision_min,precision_max,false_constraints,recall_stderr,precision_stderr\n";
+  for (const CurveRow& r : rows) {
+    const Curve& c = r.curve;
+    out << CsvField(r.axis) << "," << CsvField(r.value) << "," << r.strategy << "," << c.points << ","
+        << c.recall.n << "," << c.recall.Mean() << "," << c.recall.Min() << "," << c.recall.Max() << ","
+        << c.precision.n << "," << c.precision.Mean() << "," << c.precision.Min() << "," << c.precision.Max()
+        << "," << c.false_constraints << "," << c.recall.StdError() << "," << c.precision.StdError() << "\n";
+  }
   return out.str();
+}
+
+/// The curve table of sweep.md (also there when the plots could not be drawn).
+std::string CurvesMarkdown(const std::vector<CurveRow>& rows) {
+  std::ostringstream md;
+  md << "## Curves\n\n| axis | value | strategy | points | recall mean | ± s.e. | min | max | precision mean | false |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const CurveRow& r : rows) {
+    const Curve& c = r.curve;
+    md << "| " << r.axis << " | " << r.value << " | " << r.strategy << " | " << c.points << " | " << c.recall.Mean()
+       << " | " << c.recall.StdError() << " | " << c.recall.Min() << " | " << c.recall.Max() << " | "
+       << c.precision.Mean() << " | " << c.false_constraints << " |\n";
+  }
+  return md.str();
 }
 
 std::string TimingsCsv(const Sweep& s) {
@@ -296,7 +318,7 @@ int WriteFailureIndex(const fs::path& dir, const Sweep& s) {
     md << "| " << ++k << " | " << c.point->name << " | " << c.strategy << " | " << c.kind << " | " << Fixed(c.overlap)
        << " | [" << c.name << "](" << rel << "/why.txt) | <img src=\"" << rel << "/keyframes.png\" width=\"320\"> |\n";
   }
-  WriteFile(dir / "failures" / "failures.md", md.str());
+  WriteTextFile((dir / "failures" / "failures.md").string(), md.str());
   return static_cast<int>(cases.size());
 }
 
@@ -329,47 +351,40 @@ SweepAggregate AggregateSweep(const std::string& out_dir) {
   std::vector<Row> rows;
   for (const Point& p : s.points)
     for (const std::string& strategy : s.strategies) rows.push_back(MakeRow(p, strategy));
-  WriteFile(dir / "sweep.csv", SweepCsv(s, rows));
-  WriteFile(dir / "curves.csv", CurvesCsv(s, rows));
-  WriteFile(dir / "timings.csv", TimingsCsv(s));
+  const std::vector<CurveRow> curves = CurveRows(s, rows);
+  WriteTextFile((dir / "sweep.csv").string(), SweepCsv(s, rows));
+  WriteTextFile((dir / "curves.csv").string(), CurvesCsv(curves));
+  WriteTextFile((dir / "timings.csv").string(), TimingsCsv(s));
   a.failure_cases = WriteFailureIndex(dir, s);
+  a.name = s.spec.value("name", "");
+  a.file = s.spec.value("file", "");
+  a.base = s.spec.value("base", "");
+  a.quick = s.spec.value("quick", false);
+  a.axis_keys = s.axis_keys;
+  a.curves_md = CurvesMarkdown(curves);
   return a;
 }
 
 void WriteSweepMarkdown(const std::string& out_dir, const SweepAggregate& a) {
   const fs::path dir(out_dir);
-  const Sweep s = ReadSweep(dir);
   std::ostringstream md;
-  md << "# Sweep " << s.spec.value("name", "") << (s.spec.value("quick", false) ? " (quick form)" : "") << "\n\n"
-     << "Base scenario `" << s.spec.value("base", "") << "`, sweep file `" << s.spec.value("file", "") << "`. "
+  md << "# Sweep " << a.name << (a.quick ? " (quick form)" : "") << "\n\n"
+     << "Base scenario `" << a.base << "`, sweep file `" << a.file << "`. "
      << a.points << " points: " << a.complete << " complete, " << a.failed << " failed, " << a.missing
      << " missing. Per point and strategy: `sweep.csv`; the curves below: `curves.csv` (mean over the points "
         "with that value, error bars one standard error of that mean); timings: `timings.csv`.\n\n";
   for (const std::string& line : a.incomplete) md << "- " << line << "\n";
   if (!a.incomplete.empty()) md << "\n";
   md << "Failure cases: [failures/failures.md](failures/failures.md) (" << a.failure_cases << ").\n\n";
-  for (const std::string& key : s.axis_keys) {
+  for (const std::string& key : a.axis_keys) {
     md << "## " << key << "\n\n";
     for (const char* what : {"recall", "precision"}) {
       const std::string png = std::string(what) + "_vs_" + AxisLabel(key) + ".png";
       if (fs::exists(dir / png)) md << "![" << what << " vs " << key << "](" << png << ")\n\n";
     }
   }
-  // The curve table, as text too (and when the plots could not be drawn).
-  std::ifstream curves(dir / "curves.csv");
-  std::string line;
-  std::getline(curves, line);
-  md << "## Curves\n\n| axis | value | strategy | points | recall mean | ± s.e. | min | max | precision mean | false |\n"
-        "|---|---|---|---|---|---|---|---|---|---|\n";
-  while (std::getline(curves, line)) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
-    f.resize(15);
-    md << "| " << f[0] << " | " << f[1] << " | " << f[2] << " | " << f[3] << " | " << f[5] << " | " << f[13] << " | "
-       << f[6] << " | " << f[7] << " | " << f[9] << " | " << f[12] << " |\n";
-  }
-  WriteFile(dir / "sweep.md", md.str());
+  md << a.curves_md;
+  WriteTextFile((dir / "sweep.md").string(), md.str());
 }
 
 }  // namespace regolith::scenarios

@@ -22,6 +22,10 @@ struct SweepAggregate {
   int missing = 0;       ///< not run (yet)
   int failure_cases = 0;  ///< cases gathered into failures/failures.md
   std::vector<std::string> incomplete;  ///< "name: failed (exit 1)" / "name: missing", grid order
+  std::string name, file, base;       ///< from sweep.json: the sweep, its file, its base scenario
+  bool quick = false;                 ///< the sweep ran its quick form
+  std::vector<std::string> axis_keys;  ///< the grid's axes, outermost first
+  std::string curves_md;              ///< the curve table of sweep.md (Markdown)
 };
 
 /// Reads OUT/sweep.json and the point folders; writes sweep.csv, curves.csv, timings.csv and

@@ -115,16 +115,19 @@ const char* StatusName(PointOutcome::Status status) {
   return "failed";
 }
 
-bool PointComplete(const std::string& folder) {
+bool PointComplete(const std::string& folder, nlohmann::json* report_out) {
   const fs::path dir(folder);
   std::error_code ec;
   if (!fs::is_regular_file(dir / "report.md", ec)) return false;
   std::ifstream in(dir / "report.json");
   if (!in) return false;
-  const nlohmann::json report = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  nlohmann::json report = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
   if (report.is_discarded() || !report.contains("strategies") || !report["strategies"].is_object()) return false;
-  if (!fs::exists(dir / "scenario.yaml", ec)) return true;
-  return fs::last_write_time(dir / "report.json", ec) >= fs::last_write_time(dir / "scenario.yaml", ec);
+  if (fs::exists(dir / "scenario.yaml", ec) &&
+      fs::last_write_time(dir / "report.json", ec) < fs::last_write_time(dir / "scenario.yaml", ec))
+    return false;
+  if (report_out) *report_out = std::move(report);
+  return true;
 }
 
 std::vector<PointOutcome> RunPoints(const std::vector<PointJob>& jobs, const RunnerOptions& options) {

@@ -4,6 +4,8 @@
 // is killed or runs out of time is recorded as failed (`<folder>/failed.json`) and the others go
 // on. Points whose folder already holds a complete run of its current scenario are skipped, so
 // re-running a sweep resumes it. POSIX (fork/exec, process groups).
+#include <nlohmann/json.hpp>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -43,7 +45,8 @@ struct RunnerOptions {
 /// True when `folder` holds a finished `regolith run`: report.json that parses, with strategies,
 /// and report.md, not older than the folder's scenario.yaml (if any; WriteSweepPoints rewrites
 /// that only when the point changed, so a changed sweep re-runs the points it changed).
-bool PointComplete(const std::string& folder);
+/// With `report`, a complete point's parsed report.json is moved there (read once, not twice).
+bool PointComplete(const std::string& folder, nlohmann::json* report = nullptr);
 
 /// Runs the jobs (skipping complete ones); outcomes in job order.
 std::vector<PointOutcome> RunPoints(const std::vector<PointJob>& jobs, const RunnerOptions& options);

@@ -41,12 +41,6 @@ std::string SelfExe() {
   return std::string(buf, static_cast<size_t>(n));
 }
 
-std::string Quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 std::vector<std::string> RunArgv(const std::string& exe, const std::string& folder, const std::string& strategies) {
   return {exe, "run", folder + "/scenario.yaml", "--out", folder, "--strategies", strategies};
 }

@@ -26,13 +26,13 @@ std::string Capture(const std::string& command, int* status) {
   return out;
 }
 
+}  // namespace
+
 std::string Quoted(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
-
-}  // namespace
 
 std::vector<slam::MatchingStrategy> ParseStrategies(const std::string& list) {
   std::vector<slam::MatchingStrategy> out;

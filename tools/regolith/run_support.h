@@ -10,6 +10,8 @@ namespace regolith::tools {
 
 /// "none,3d,kf,both" -> strategies in that order; throws naming a bad or repeated entry.
 std::vector<slam::MatchingStrategy> ParseStrategies(const std::string& list);
+/// `s` in single quotes for a POSIX shell ('\'' for a quote inside).
+std::string Quoted(const std::string& s);
 /// `git describe --always --dirty` of the source tree, or the version configured at build time.
 std::string SoftwareVersion();
 /// Runs tools/plot_report.py on out_dir/report.json; prints why when it cannot (no python3 or

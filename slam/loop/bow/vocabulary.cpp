@@ -63,30 +63,14 @@ Vocabulary::Vocabulary(int k, int levels, Weighting weighting, Scoring scoring, 
   }
 }
 
-// Cloned for CPUs with POPCNT (every x86-64 since 2008): Debian builds for the x86-64 baseline,
-// where __builtin_popcountll is a library call; the loader picks the clone at start-up.
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target_clones("popcnt", "default")))
-#endif
 uint32_t Vocabulary::WordOf(const Descriptor& d, int level, uint32_t* node_at_level) const {
-  uint32_t node = 0;
-  if (node_at_level) *node_at_level = 0;
-  while (node_word_[node] < 0) {
-    uint32_t best = child_begin_[node];
-    int best_distance = Hamming(d, child_descriptors_[best]);
-    for (uint32_t c = best + 1; c < child_begin_[node + 1]; ++c) {
-      const int distance = Hamming(d, child_descriptors_[c]);
-      if (distance < best_distance) {
-        best_distance = distance;
-        best = c;
-      }
-    }
-    node = children_[best];
-    if (node_at_level && level_[node] <= level) *node_at_level = node;
-  }
-  return static_cast<uint32_t>(node_word_[node]);
+  uint32_t word = 0;
+  WordsOf(&d, 1, level, &word, node_at_level);
+  return word;
 }
 
+// Cloned for CPUs with POPCNT (every x86-64 since 2008): Debian builds for the x86-64 baseline,
+// where __builtin_popcountll is a library call; the loader picks the clone at start-up.
 #if defined(__x86_64__) && defined(__GNUC__)
 __attribute__((target_clones("popcnt", "default")))
 #endif

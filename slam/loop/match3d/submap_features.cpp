@@ -41,26 +41,28 @@ std::map<std::array<int64_t, 3>, VoxelSum> Voxelize(const Cloud& cloud, double l
   return voxels;
 }
 
+// The mean point of a voxel, grey averaged too.
+pcl::PointXYZRGB MeanPoint(const VoxelSum& sum) {
+  const Eigen::Vector3d c = sum.xyz / sum.count;
+  // PCL 1.13's SHOTColorEstimation::RGB2CIELAB indexes its 4000-entry XYZ→Lab table with
+  // int(Y·4000), which is 4000 for pure white: one past the end. Clamp the grey to 254.
+  const Eigen::Vector3d rgb = (sum.rgb / sum.count).array().round().min(254.0);
+  pcl::PointXYZRGB p(static_cast<uint8_t>(rgb.x()), static_cast<uint8_t>(rgb.y()), static_cast<uint8_t>(rgb.z()));
+  p.x = static_cast<float>(c.x()), p.y = static_cast<float>(c.y()), p.z = static_cast<float>(c.z());
+  return p;
+}
+
 // Finite points, voxel-averaged when leaf_m > 0 (colour averaged too: grey stays grey).
 Cloud::Ptr Downsample(const Cloud& cloud, double leaf_m) {
   Cloud::Ptr out(new Cloud);
-  // Not dense: PCL then checks every point for finiteness before it searches around it (a
-  // dense cloud skips that check, and a NaN reaching KdTreeFLANN aborts the process).
-  out->is_dense = false;
   if (leaf_m <= 0.0) {
     for (const auto& p : cloud.points)
       if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) out->push_back(p);
-    return out;
+  } else {
+    for (const auto& [key, sum] : Voxelize(cloud, leaf_m)) out->push_back(MeanPoint(sum));
   }
-  for (const auto& [key, sum] : Voxelize(cloud, leaf_m)) {
-    const Eigen::Vector3d c = sum.xyz / sum.count;
-    // PCL 1.13's SHOTColorEstimation::RGB2CIELAB indexes its 4000-entry XYZ→Lab table with
-    // int(Y·4000), which is 4000 for pure white: one past the end. Clamp the grey to 254.
-    const Eigen::Vector3d rgb = (sum.rgb / sum.count).array().round().min(254.0);
-    pcl::PointXYZRGB p(static_cast<uint8_t>(rgb.x()), static_cast<uint8_t>(rgb.y()), static_cast<uint8_t>(rgb.z()));
-    p.x = static_cast<float>(c.x()), p.y = static_cast<float>(c.y()), p.z = static_cast<float>(c.z());
-    out->push_back(p);
-  }
+  // Not dense: PCL then checks every point for finiteness before it searches around it (a
+  // dense cloud skips that check, and a NaN reaching KdTreeFLANN aborts the process).
   out->is_dense = false;
   return out;
 }
@@ -211,9 +213,9 @@ void KeepPointsWithNormals(SubmapFeatures& f) {
 }  // namespace
 
 SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const Match3dConfig& config) {
-  // PCL/FLANN internals draw from the process-global rand() (the ICP cloud of one scene had
-  // 4175 points in the first call and 4174 in later ones until this seed): reseed, so that the
-  // features of a cloud never depend on what ran before (Match3d.FeaturesAndMatchAreRepeatable).
+  // FLANN draws from the process-global rand(): reseed, so that the features of a cloud never
+  // depend on what ran before (Match3d.FeaturesAndMatchAreRepeatable; the 4175-vs-4174-point
+  // ICP clouds that test once caught came from pcl::VoxelGrid, see Voxelize).
   flann::seed_random(static_cast<unsigned>(config.seed));
   auto f = std::make_shared<SubmapFeatures>();
   f->submap_id = submap_id;
