@@ -1,6 +1,7 @@
 #pragma once
 // YAML reading and writing of any config that describes its fields once in `VisitFields`
-// (slam/common/config_fields.h). Reading goes through MapReader, so that unknown keys, wrong
+// (slam/common/config_fields.h for the SLAM core, terrain/config_fields.h for the simulator:
+// the same visitor interface, each layer with its own Bound type). Reading goes through MapReader, so that unknown keys, wrong
 // types and out-of-range values fail as "file:line: slam.submap.max_path_m: -1 must be > 0";
 // writing gives every value in effect, numbers in their shortest exact form and angles in
 // degrees, in the same key layout the reader accepts.
@@ -18,12 +19,19 @@ namespace regolith::scenarios {
 class YamlFieldReader {
  public:
   explicit YamlFieldReader(MapReader* reader) : r_(reader) {}
-  template <class T>
-  void Num(const char* name, T& value, const char*, const Bound& bound, const char*) {
-    r_->Get(name, &value, bound);
+  template <class T, class AnyBound>
+  void Num(const char* name, T& value, const char*, const AnyBound& bound, const char*) {
+    r_->Get(name, &value, ToBound(bound));
   }
-  void Angle(const char* name, double& rad, const Bound& bound_deg, const char*) { r_->GetDeg(name, &rad, bound_deg); }
+  template <class AnyBound>
+  void Angle(const char* name, double& rad, const AnyBound& bound_deg, const char*) {
+    r_->GetDeg(name, &rad, ToBound(bound_deg));
+  }
   void Flag(const char* name, bool& value, const char*) { r_->Get(name, &value); }
+  template <int N>
+  void Vec(const char* name, Eigen::Matrix<double, N, 1>& value, const char*, const char*) {
+    r_->Get(name, &value);
+  }
   void Choice(const char* name, std::string& value, const std::vector<std::string>& allowed, const char*) {
     std::string text = value;
     r_->Get(name, &text);
@@ -81,16 +89,26 @@ class YamlFieldReader {
 class YamlFieldWriter {
  public:
   explicit YamlFieldWriter(YAML::Node* node) : n_(node) {}
-  template <class T>
-  void Num(const char* name, T& value, const char*, const Bound&, const char*) {
+  template <class T, class AnyBound>
+  void Num(const char* name, T& value, const char*, const AnyBound&, const char*) {
     if constexpr (std::is_floating_point_v<T>) {
       (*n_)[name] = slam::config::ShortestText(value);
     } else {
       (*n_)[name] = value;
     }
   }
-  void Angle(const char* name, double& rad, const Bound&, const char*) { (*n_)[name] = slam::config::ShortestDegText(rad); }
+  template <class AnyBound>
+  void Angle(const char* name, double& rad, const AnyBound&, const char*) {
+    (*n_)[name] = slam::config::ShortestDegText(rad);
+  }
   void Flag(const char* name, bool& value, const char*) { (*n_)[name] = value; }
+  template <int N>
+  void Vec(const char* name, Eigen::Matrix<double, N, 1>& value, const char*, const char*) {
+    YAML::Node seq(YAML::NodeType::Sequence);
+    for (int i = 0; i < N; ++i) seq.push_back(slam::config::ShortestText(value[i]));
+    seq.SetStyle(YAML::EmitterStyle::Flow);
+    (*n_)[name] = seq;
+  }
   void Choice(const char* name, std::string& value, const std::vector<std::string>&, const char*) { (*n_)[name] = value; }
   template <class E>
   void Enum(const char* name, E& value, const slam::config::EnumNames<E>& names, const char*) {

@@ -20,18 +20,18 @@ bool Scenario::IsValid(std::string* why) const {
   };
   std::string sub;
   if (name.empty()) return fail("name: must not be empty");
-  if (!terrain.IsValid(&sub)) return fail("terrain: " + sub);
-  if (!rig.IsValid(&sub)) return fail("rig: " + sub);
+  if (!terrain.IsValid(&sub)) return fail("terrain." + sub);
+  if (!rig.IsValid(&sub)) return fail("rig." + sub);
   if (!(camera_rate_hz > 0.0)) return fail("rig.rate_hz: must be > 0");
-  if (!render.IsValid(&sub)) return fail("render: " + sub);
-  if (!imu.IsValid(&sub)) return fail("imu: " + sub);
+  if (!render.IsValid(&sub)) return fail("render." + sub);
+  if (!imu.IsValid(&sub)) return fail("imu." + sub);
   if (imu.rate_hz < camera_rate_hz) {  // preintegration needs at least one IMU sample per frame
     return fail("imu.rate_hz: " + sim::FormatExact(imu.rate_hz) + " Hz is slower than the camera (rig.rate_hz " +
                 sim::FormatExact(camera_rate_hz) + " Hz); the IMU must sample at least once per frame");
   }
   if (start_epoch_ns < 0 || start_epoch_ns > kMaxStartEpochNs)
     return fail("start_epoch_ns: must be an integer in [0, " + std::to_string(kMaxStartEpochNs) + "] ns");
-  if (!path.IsValid(&sub)) return fail("path: " + sub);
+  if (!path.IsValid(&sub)) return fail("path." + sub);
   if (lighting.empty()) return fail("lighting: at least one pass is required");
   if (lighting.front().from_s != 0.0) return fail("lighting[0].from_s: must be 0");
   for (size_t i = 0; i < lighting.size(); ++i) {
@@ -39,7 +39,7 @@ bool Scenario::IsValid(std::string* why) const {
       return fail("lighting[" + std::to_string(i) + "].from_s: must increase");
     }
     if (!lighting[i].lighting.IsValid(&sub)) {
-      return fail("lighting[" + std::to_string(i) + "]: " + sub);
+      return fail("lighting[" + std::to_string(i) + "]." + sub);
     }
   }
   if (max_duration_s < 0.0) return fail("max_duration_s: must be >= 0");

@@ -19,6 +19,12 @@ namespace regolith::scenarios {
 struct LightingPass {
   double from_s = 0.0;      ///< start of this pass, sequence time [s]
   sim::Lighting lighting;   ///< sun direction, softness, sky
+  template <class V>
+  void VisitFields(V& v) {
+    v.Num("from_s", from_s, "s", terrain::config::Bound::NonNegative(),
+          "start of this pass (the first at 0, each later than the one before)");
+    lighting.VisitFields(v);
+  }
 };
 
 /// Largest start_epoch_ns [ns] (year 2096): epoch + sequence time stays far inside int64.

@@ -1,8 +1,9 @@
 // Section parsers: YAML (degrees, friendly names) -> config structs (SI, radians).
 #include "scenarios/scenario_sections.h"
 
+#include "scenarios/config_yaml.h"
+
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -11,77 +12,11 @@ namespace {
 
 using Kind = sim::PathSegment::Kind;
 
-/// Shortest round-trip text of a number, for messages.
-std::string Num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 /// Reads a sweep angle that must be non-zero (arc, turn in place; PathConfig::IsValid).
 void GetNonZeroDeg(MapReader& m, const std::string& key, double* out_rad) {
   m.GetDeg(key, out_rad, Bound::Closed(-3600.0, 3600.0));
   if (!m.Has(key)) m.FailHere("missing key '" + key + "'");
   if (*out_rad == 0.0) m.Fail(key, "0 must be non-zero");
-}
-
-/// (lo, hi), open at both ends.
-Bound Open(double lo, double hi) { return {lo, hi, true, true}; }
-// The bounds below mirror TerrainConfig / StereoRigConfig / RenderConfig::IsValid, so that an
-// out-of-range value fails here, naming its own line, rather than later at the file's first line.
-
-void ParseCraters(MapReader m, terrain::CraterConfig* c) {
-  m.Get("enabled", &c->enabled);
-  m.Get("sfd_c", &c->sfd_c, Bound::Positive());
-  m.Get("sfd_b", &c->sfd_b, Bound::Positive());
-  m.Get("min_diameter_m", &c->min_diameter_m, Bound::Positive());
-  m.Get("max_diameter_m", &c->max_diameter_m, Bound::Positive());
-  m.Get("depth_ratio", &c->depth_ratio, Open(0.0, 0.5));
-  m.Get("rim_ratio", &c->rim_ratio, Bound{0.0, 0.5, false, true});
-  m.Get("freshness_min", &c->freshness_min, Bound{0.0, 1.0, true, false});
-  m.Finish();
-  if (m.Has("rim_ratio") && !(c->rim_ratio < c->depth_ratio)) {
-    m.Fail("rim_ratio", Num(c->rim_ratio) + " must be < depth_ratio (" + Num(c->depth_ratio) + ")");
-  }
-  if (m.Has("max_diameter_m") && !(c->max_diameter_m > c->min_diameter_m)) {
-    m.Fail("max_diameter_m", Num(c->max_diameter_m) + " must be > min_diameter_m (" +
-                                 Num(c->min_diameter_m) + ")");
-  }
-}
-
-void ParseRocks(MapReader m, terrain::RockConfig* r) {
-  m.Get("enabled", &r->enabled);
-  m.Get("k", &r->k, Open(0.0, 1.0));
-  m.Get("lunar_q", &r->lunar_q);
-  m.Get("min_diameter_m", &r->min_diameter_m, Bound::Positive());
-  m.Get("max_diameter_m", &r->max_diameter_m, Bound::Positive());
-  m.Get("prototypes", &r->prototypes, Bound{1, 1000});
-  m.Get("burial", &r->burial, Bound{0.0, 1.0, false, true});
-  m.Get("flattening", &r->flattening, Bound::Positive());
-  m.Get("albedo_mean", &r->albedo_mean, Bound{0.0, 1.0, true, false});
-  m.Get("albedo_spread", &r->albedo_spread, Bound::NonNegative());
-  m.Get("subdivisions", &r->subdivisions, Bound{0, 4});
-  m.GetDeg("max_tilt_deg", &r->max_tilt_rad, Bound::Closed(0.0, 90.0));
-  m.Finish();
-  if (m.Has("max_diameter_m") && !(r->max_diameter_m > r->min_diameter_m)) {
-    m.Fail("max_diameter_m", Num(r->max_diameter_m) + " must be > min_diameter_m (" +
-                                 Num(r->min_diameter_m) + ")");
-  }
-}
-
-void ParseAlbedo(MapReader m, terrain::AlbedoConfig* a) {
-  m.Get("mean", &a->mean, Bound{0.0, 1.0, true, false});
-  m.Get("large_scale_m", &a->large_scale_m, Bound::Positive());
-  m.Get("large_contrast", &a->large_contrast, Bound::NonNegative());
-  m.Get("octaves", &a->octaves, Bound{1, 16});
-  m.Get("speckle_scale_m", &a->speckle_scale_m, Bound::Positive());
-  m.Get("speckle_contrast", &a->speckle_contrast, Bound::NonNegative());
-  m.Get("pebble_scale_m", &a->pebble_scale_m, Bound::Positive());
-  m.Get("pebble_density", &a->pebble_density, Bound::Closed(0.0, 1.0));
-  m.Get("pebble_contrast", &a->pebble_contrast, Bound::NonNegative());
-  m.Get("rock_scale_m", &a->rock_scale_m, Bound::Positive());
-  m.Get("rock_contrast", &a->rock_contrast, Bound::NonNegative());
-  m.Finish();
 }
 
 Eigen::Vector2d RequireVector2(MapReader& m, const std::string& key) {
@@ -173,123 +108,46 @@ std::string SegmentKindName(Kind kind) {
 }
 
 terrain::TerrainConfig ParseTerrain(MapReader m, uint64_t scenario_seed) {
+  // The preset, seed and size pick the defaults (MakePresetConfig); every key, these three
+  // included, is then read and checked through the terrain's field description.
   std::string preset_name = "etna";
   m.Get("preset", &preset_name);
-  terrain::Preset preset;
-  try {
-    preset = terrain::ParsePreset(preset_name);
-  } catch (const std::exception&) {
-    m.Fail("preset", "'" + preset_name + "' must be one of lab, etna, lunar, mars");
+  terrain::Preset preset = terrain::Preset::kEtna;
+  bool known = false;
+  for (const auto& [text, p] : terrain::TerrainConfig::PresetNames()) {
+    if (preset_name == text) preset = p, known = true;
   }
+  if (!known) m.Fail("preset", "'" + preset_name + "' must be one of lab, etna, lunar, mars");
   uint64_t seed = scenario_seed;
   m.Get("seed", &seed);
   double size_m = 40.0;
-  m.Get("size_m", &size_m, Bound::Positive());
+  m.Get("size_m", &size_m);
   terrain::TerrainConfig c = terrain::MakePresetConfig(preset, seed, size_m);
-  m.Get("resolution_m", &c.resolution_m, Bound::Positive());
-  m.Get("relief_m", &c.relief_m, Bound::NonNegative());
-  m.Get("relief_wavelength_m", &c.relief_wavelength_m, Bound::Positive());
-  m.Get("roughness", &c.roughness, Open(0.0, 1.0));
-  m.Get("sky_ambient", &c.sky_ambient, Bound::NonNegative());
-  m.Get("wall_height_m", &c.wall_height_m, Bound::NonNegative());
-  ParseCraters(m.Child("craters"), &c.craters);
-  ParseRocks(m.Child("rocks"), &c.rocks);
-  ParseAlbedo(m.Child("albedo"), &c.albedo);
-  m.Finish();
-  if (c.resolution_m * 4 > c.size_m) m.Fail("resolution_m", "must be well below size_m");
+  YamlFieldReader::ReadFields(&m, c);
   return c;
 }
 
 void ParseRig(MapReader m, sim::StereoRigConfig* rig, double* rate_hz) {
-  m.Get("width", &rig->width, Bound{8, 16384});
-  m.Get("height", &rig->height, Bound{8, 16384});
-  m.Get("fx", &rig->fx, Bound::Positive());
-  m.Get("baseline_m", &rig->baseline_m, Bound::Positive());
-  m.Get("mast_m", &rig->mast_m, Bound::NonNegative());
-  constexpr double kMaxTiltDeg = 1.5 * 180.0 / M_PI;  // |tilt| < 1.5 rad
-  m.GetDeg("tilt_deg", &rig->tilt_rad, Open(-kMaxTiltDeg, kMaxTiltDeg));
-  m.Get("k1", &rig->k1, Open(-1.0, 1.0));
-  m.Get("k2", &rig->k2, Open(-1.0, 1.0));
-  m.Get("p1", &rig->p1, Open(-0.1, 0.1));
-  m.Get("p2", &rig->p2, Open(-0.1, 0.1));
-  m.Get("rate_hz", rate_hz, Bound::Positive());
-  m.Finish();
+  RigSection section{*rig, *rate_hz};
+  YamlFieldReader::ReadFields(&m, section);
 }
 
 sim::RenderConfig ParseRender(MapReader m, uint64_t seed) {
   sim::RenderConfig c;
   c.seed = seed;
-  std::string brdf = sim::BrdfName(c.brdf);
-  m.Get("brdf", &brdf);
-  try {
-    c.brdf = sim::ParseBrdf(brdf);
-  } catch (const std::exception&) {
-    m.Fail("brdf", "'" + brdf + "' must be one of lambert, oren_nayar, lommel_seeliger, hapke");
-  }
-  m.Get("spp", &c.samples_per_pixel, Bound{1, 64});
-  const int side = static_cast<int>(std::lround(std::sqrt(c.samples_per_pixel)));
-  if (side * side != c.samples_per_pixel) m.Fail("spp", std::to_string(c.samples_per_pixel) + " must be a square: 1, 4, 9, ... 64");
-  MapReader s = m.Child("sensor");
-  s.Get("auto_exposure", &c.sensor.auto_exposure);
-  s.Get("exposure", &c.sensor.exposure, Bound::Positive());
-  s.Get("full_well_e", &c.sensor.full_well_e, Bound::Positive());
-  s.Get("read_noise_e", &c.sensor.read_noise_e, Bound::NonNegative());
-  s.Get("gamma", &c.sensor.gamma, Bound::Positive());
-  s.Get("vignetting", &c.sensor.vignetting, Bound::Closed(0.0, 1.0));
-  s.Get("noise", &c.sensor.noise);
-  s.Get("mtf50_cycles_px", &c.sensor.mtf50_cycles_px, Bound::Closed(0.0, 0.5));
-  s.Get("saturation_time_s", &c.sensor.saturation_time_s, Bound::Positive());
-  s.Get("min_exposure_s", &c.sensor.min_exposure_s, Bound::Positive());
-  s.Get("max_exposure_s", &c.sensor.max_exposure_s, Bound::Closed(1e-6, 1.0));
-  s.Get("exposure_time_constant_s", &c.sensor.exposure_time_constant_s, Bound::NonNegative());
-  s.Get("motion_blur", &c.sensor.motion_blur);
-  s.Get("motion_blur_max_taps", &c.sensor.motion_blur_max_taps, Bound{2, 256});
-  s.Finish();
-  m.Finish();
+  YamlFieldReader::ReadFields(&m, c);
   return c;
 }
 
 sim::ImuConfig ParseImu(MapReader m) {
   sim::ImuConfig c;
-  m.Get("rate_hz", &c.rate_hz, Bound::Positive());
-  m.Get("gyro_noise_density", &c.gyro_noise_density, Bound::NonNegative());
-  m.Get("accel_noise_density", &c.accel_noise_density, Bound::NonNegative());
-  m.Get("gyro_random_walk", &c.gyro_random_walk, Bound::NonNegative());
-  m.Get("accel_random_walk", &c.accel_random_walk, Bound::NonNegative());
-  m.Get("gyro_bias_init", &c.gyro_bias_init);
-  m.Get("accel_bias_init", &c.accel_bias_init);
-  m.Get("noise", &c.noise);
-  m.Finish();
+  YamlFieldReader::ReadFields(&m, c);
   return c;
 }
 
 sim::PathConfig ParsePath(MapReader m) {
   sim::PathConfig c;
-  m.Get("start", &c.start);
-  m.GetDeg("start_heading_deg", &c.start_heading_rad, Bound::Closed(-360.0, 360.0));
-  m.Get("speed_mps", &c.speed_mps, Bound::Positive());
-  m.Get("max_accel_mps2", &c.max_accel_mps2, Bound::Positive());
-  m.GetDeg("max_yaw_rate_dps", &c.max_yaw_rate_rps, Bound::Positive());
-  m.GetDeg("max_yaw_accel_dps2", &c.max_yaw_accel_rps2, Bound::Positive());
-  m.Get("corner_radius_m", &c.corner_radius_m, Bound::NonNegative());
-  m.Get("wheelbase_m", &c.wheelbase_m, Bound::Positive());
-  m.Get("track_m", &c.track_m, Bound::Positive());
-  m.Get("body_height_m", &c.body_height_m, Bound::NonNegative());
-  m.Get("smoothing_m", &c.smoothing_m, Bound::Positive());
-  MapReader v = m.Child("vibration");  // ride vibration (sim/motion/vibration.h)
-  v.Get("enabled", &c.vibration.enabled);
-  v.GetDeg("roll_pitch_rms_deg", &c.vibration.roll_pitch_rms_rad, Bound::Closed(0.0, 5.0));
-  v.GetDeg("yaw_rms_deg", &c.vibration.yaw_rms_rad, Bound::Closed(0.0, 5.0));
-  v.Get("vertical_rms_m", &c.vibration.vertical_rms_m, Bound::Closed(0.0, 0.1));
-  v.Get("band_min_hz", &c.vibration.band_min_hz, Bound::Positive());
-  v.Get("band_max_hz", &c.vibration.band_max_hz, Bound::Closed(1e-3, 100.0));
-  v.Get("reference_speed_mps", &c.vibration.reference_speed_mps, Bound::Positive());
-  v.Get("roughness_scale", &c.vibration.roughness_scale, Bound::NonNegative());
-  v.Get("components", &c.vibration.components, Bound{1, 1024});
-  if (!(c.vibration.band_max_hz > c.vibration.band_min_hz))
-    v.Fail("band_max_hz", "must be > band_min_hz (" + std::to_string(c.vibration.band_min_hz) + ")");
-  v.Finish();
-  const YAML::Node segments = m.Raw("segments");
+  const YAML::Node segments = m.Raw("segments");  // its own reader: a list of tagged segments
   if (!segments.IsDefined() || !segments.IsSequence() || segments.size() == 0) {
     m.Fail("segments", "must be a non-empty list of path segments");
   }
@@ -298,7 +156,7 @@ sim::PathConfig ParsePath(MapReader m) {
                                       m.KeyPath("segments") + "[" + std::to_string(i) + "]",
                                       static_cast<int>(i)));
   }
-  m.Finish();
+  YamlFieldReader::ReadFields(&m, c);  // the other fields, then PathConfig::IsValid
   return c;
 }
 
@@ -312,16 +170,11 @@ std::vector<LightingPass> ParseLighting(const std::string& file, const YAML::Nod
   for (size_t i = 0; i < node.size(); ++i) {
     MapReader m(node[i], file, "lighting[" + std::to_string(i) + "]", LineOf(node, fallback_line));
     LightingPass p;
-    m.Get("from_s", &p.from_s, Bound::NonNegative());
+    YamlFieldReader::ReadFields(&m, p);
     if (i == 0 && p.from_s != 0.0) m.Fail("from_s", "the first pass must start at 0");
     if (i > 0 && !(p.from_s > passes.back().from_s)) {
       m.Fail("from_s", "must be later than the previous pass's from_s");
     }
-    m.GetDeg("sun_azimuth_deg", &p.lighting.sun_azimuth_rad, Bound::Closed(-360.0, 720.0));
-    m.GetDeg("sun_elevation_deg", &p.lighting.sun_elevation_rad, Bound{0.0, 90.0, true, false});
-    m.GetDeg("sun_angular_radius_deg", &p.lighting.sun_angular_radius_rad, Bound::Closed(0.0, 10.0));
-    m.Get("sky_ambient", &p.lighting.sky_ambient);
-    m.Finish();
     passes.push_back(p);
   }
   return passes;

@@ -5,6 +5,18 @@
 
 namespace regolith::scenarios::detail {
 
+/// The `rig:` section: the rig's own fields and the camera rate beside them.
+struct RigSection {
+  sim::StereoRigConfig& rig;
+  double& rate_hz;
+  template <class V>
+  void VisitFields(V& v) {
+    rig.VisitFields(v);
+    v.Num("rate_hz", rate_hz, "Hz", Bound::Positive(), "stereo frame rate");
+  }
+  bool IsValid(std::string* why) const { return rig.IsValid(why); }
+};
+
 terrain::TerrainConfig ParseTerrain(MapReader map, uint64_t scenario_seed);
 void ParseRig(MapReader map, sim::StereoRigConfig* rig, double* rate_hz);
 sim::RenderConfig ParseRender(MapReader map, uint64_t seed);

@@ -32,4 +32,9 @@ std::string ScenarioToYaml(const Scenario& scenario);
 /// Writes ScenarioToYaml to `path`; throws std::runtime_error naming the file on failure.
 void WriteScenarioYaml(const Scenario& scenario, const std::string& path);
 
+/// The Markdown table of every described key of the terrain, rig, render, imu, path and
+/// lighting sections (unit, bounds, default, doc) of scenarios/README.md, generated from the
+/// structs' VisitFields. Terrain defaults are the etna preset's.
+std::string ScenarioDocsTable();
+
 }  // namespace regolith::scenarios

@@ -23,6 +23,12 @@ class ScenarioError : public std::runtime_error {
 /// An allowed interval for a number; open or closed at each end (one type with the SLAM
 /// config description, so scenario and SLAM bounds read and print alike).
 using Bound = slam::config::Bound;
+/// A bound of either layer's field description (slam::config::Bound or terrain::config::Bound,
+/// the same four members) as the reader's Bound.
+template <class AnyBound>
+Bound ToBound(const AnyBound& b) {
+  return Bound{b.lo, b.hi, b.lo_open, b.hi_open};
+}
 
 class MapReader {
  public:

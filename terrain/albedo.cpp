@@ -78,22 +78,7 @@ inline float BandWeight(float wavelength_m, float footprint_m) {
 
 }  // namespace
 
-bool AlbedoConfig::IsValid(std::string* why) const {
-  std::ostringstream out;
-  if (!(mean > 0.0 && mean <= 1.0)) out << "albedo.mean: " << mean << " must be in (0, 1]";
-  else if (!(large_scale_m > 0.0)) out << "albedo.large_scale_m: " << large_scale_m << " must be > 0";
-  else if (octaves < 0 || octaves > 16) out << "albedo.octaves: " << octaves << " must be in [0, 16]";
-  else if (!(speckle_scale_m > 0.0)) out << "albedo.speckle_scale_m: " << speckle_scale_m << " must be > 0";
-  else if (!(pebble_scale_m > 0.0)) out << "albedo.pebble_scale_m: " << pebble_scale_m << " must be > 0";
-  else if (!(pebble_density >= 0.0 && pebble_density <= 1.0))
-    out << "albedo.pebble_density: " << pebble_density << " must be in [0, 1]";
-  else if (!(rock_scale_m > 0.0)) out << "albedo.rock_scale_m: " << rock_scale_m << " must be > 0";
-  else if (large_contrast < 0.0 || speckle_contrast < 0.0 || pebble_contrast < 0.0 || rock_contrast < 0.0)
-    out << "albedo: contrasts must be >= 0 (large " << large_contrast << ", speckle " << speckle_contrast
-        << ", pebble " << pebble_contrast << ", rock " << rock_contrast << ")";
-  if (why) *why = out.str();
-  return out.str().empty();
-}
+bool AlbedoConfig::IsValid(std::string* why) const { return config::Validate(*this, why); }
 
 AlbedoField::AlbedoField(const AlbedoConfig& config, uint64_t seed) : config_(config), seed_(seed) {
   for (uint32_t i = 0; i < 7; ++i) layer_seed_[i] = LayerSeed(seed, i);

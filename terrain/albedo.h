@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "terrain/config_fields.h"
 #include "terrain/noise_simd.h"
 
 namespace regolith::terrain {
@@ -20,7 +21,22 @@ struct AlbedoConfig {
   double pebble_contrast = 0.45;   ///< largest relative albedo offset of a pebble [-]
   double rock_scale_m = 0.04;      ///< wavelength of the coarsest rock-surface texture octave [m]
   double rock_contrast = 0.3;      ///< relative amplitude of the rock-surface texture [-]
-  bool IsValid(std::string* why) const;
+  template <class V>
+  void VisitFields(V& v) {
+    using config::Bound;
+    v.Num("mean", mean, "-", Bound::OpenClosed(0.0, 1.0), "mean ground albedo (basalt ~0.1, lunar highland ~0.25)");
+    v.Num("large_scale_m", large_scale_m, "m", Bound::Positive(), "wavelength of the coarsest octave");
+    v.Num("large_contrast", large_contrast, "-", Bound::NonNegative(), "relative amplitude of the multi-octave variation");
+    v.Num("octaves", octaves, "-", Bound::Closed(1, 16), "octaves of the multi-scale field");
+    v.Num("speckle_scale_m", speckle_scale_m, "m", Bound::Positive(), "wavelength of the fine regolith speckle");
+    v.Num("speckle_contrast", speckle_contrast, "-", Bound::NonNegative(), "relative amplitude of the speckle");
+    v.Num("pebble_scale_m", pebble_scale_m, "m", Bound::Positive(), "cell size of the pebble layer (a second layer at 0.4x)");
+    v.Num("pebble_density", pebble_density, "-", Bound::Closed(0.0, 1.0), "probability that a pebble cell holds a pebble");
+    v.Num("pebble_contrast", pebble_contrast, "-", Bound::NonNegative(), "largest relative albedo offset of a pebble");
+    v.Num("rock_scale_m", rock_scale_m, "m", Bound::Positive(), "wavelength of the coarsest rock-surface texture octave");
+    v.Num("rock_contrast", rock_contrast, "-", Bound::NonNegative(), "relative amplitude of the rock-surface texture");
+  }
+  bool IsValid(std::string* why) const;  ///< = config::Validate
 };
 
 class AlbedoField {

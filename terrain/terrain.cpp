@@ -14,23 +14,6 @@
 namespace regolith::terrain {
 namespace {
 
-// Writes "field: value must ..." for the first violated condition (checked in declaration order).
-class Checker {
- public:
-  template <typename T>
-  Checker& Require(bool ok, const char* field, T value, const char* must) {
-    if (!ok && message_.empty()) {
-      std::ostringstream out;
-      out << field << ": " << value << " must " << must;
-      message_ = out.str();
-    }
-    return *this;
-  }
-  const std::string& message() const { return message_; }
-
- private:
-  std::string message_;
-};
 
 // The octaves down to three grid cells (MakeFbmRelief); the finer ones are the micro-relief.
 void FillFbm(const FbmRelief& f, Heightfield* h) {
@@ -65,55 +48,48 @@ Mesh MakeWalls(const Heightfield& h, double top) {
 
 }  // namespace
 
-bool TerrainConfig::IsValid(std::string* why) const {
-  Checker c;
-  c.Require(size_m > 0.0, "terrain.size_m", size_m, "be > 0")
-      .Require(resolution_m > 0.0, "terrain.resolution_m", resolution_m, "be > 0")
-      .Require(!(size_m > 0.0 && resolution_m > 0.0) || size_m / resolution_m <= 20000.0,
-               "terrain.resolution_m", resolution_m, "give at most 20000 cells per side")
-      .Require(!(size_m > 0.0 && resolution_m > 0.0) || size_m / resolution_m >= 2.0,
-               "terrain.resolution_m", resolution_m, "give at least 2 cells per side")
-      .Require(relief_m >= 0.0, "terrain.relief_m", relief_m, "be >= 0")
-      .Require(relief_wavelength_m > 0.0, "terrain.relief_wavelength_m", relief_wavelength_m, "be > 0")
-      .Require(roughness > 0.0 && roughness < 1.0, "terrain.roughness", roughness, "be in (0, 1)")
-      .Require(sky_ambient >= 0.0, "terrain.sky_ambient", sky_ambient, "be >= 0")
-      .Require(wall_height_m >= 0.0, "terrain.wall_height_m", wall_height_m, "be >= 0")
-      .Require(craters.sfd_c > 0.0, "terrain.craters.sfd_c", craters.sfd_c, "be > 0")
-      .Require(craters.sfd_b > 0.0, "terrain.craters.sfd_b", craters.sfd_b, "be > 0")
-      .Require(craters.min_diameter_m > 0.0, "terrain.craters.min_diameter_m", craters.min_diameter_m, "be > 0")
-      .Require(craters.max_diameter_m > craters.min_diameter_m, "terrain.craters.max_diameter_m",
-               craters.max_diameter_m, "be > craters.min_diameter_m")
-      .Require(craters.depth_ratio > 0.0 && craters.depth_ratio < 0.5, "terrain.craters.depth_ratio",
-               craters.depth_ratio, "be in (0, 0.5)")
-      .Require(craters.rim_ratio >= 0.0 && craters.rim_ratio < craters.depth_ratio, "terrain.craters.rim_ratio",
-               craters.rim_ratio, "be in [0, depth_ratio)")
-      .Require(craters.freshness_min > 0.0 && craters.freshness_min <= 1.0, "terrain.craters.freshness_min",
-               craters.freshness_min, "be in (0, 1]")
-      .Require(rocks.k > 0.0 && rocks.k < 1.0, "terrain.rocks.k", rocks.k, "be in (0, 1)")
-      .Require(rocks.min_diameter_m > 0.0, "terrain.rocks.min_diameter_m", rocks.min_diameter_m, "be > 0")
-      .Require(rocks.max_diameter_m > rocks.min_diameter_m, "terrain.rocks.max_diameter_m",
-               rocks.max_diameter_m, "be > rocks.min_diameter_m")
-      .Require(rocks.prototypes >= 1, "terrain.rocks.prototypes", rocks.prototypes, "be >= 1")
-      .Require(rocks.burial >= 0.0 && rocks.burial < 1.0, "terrain.rocks.burial", rocks.burial, "be in [0, 1)")
-      .Require(rocks.flattening > 0.0, "terrain.rocks.flattening", rocks.flattening, "be > 0")
-      .Require(rocks.albedo_mean > 0.0f && rocks.albedo_mean <= 1.0f, "terrain.rocks.albedo_mean",
-               rocks.albedo_mean, "be in (0, 1]")
-      .Require(rocks.albedo_spread >= 0.0f, "terrain.rocks.albedo_spread", rocks.albedo_spread, "be >= 0")
-      .Require(rocks.subdivisions >= 0 && rocks.subdivisions <= 4, "terrain.rocks.subdivisions",
-               rocks.subdivisions, "be in [0, 4]")
-      .Require(rocks.max_tilt_rad >= 0.0, "terrain.rocks.max_tilt_rad", rocks.max_tilt_rad, "be >= 0");
-  std::string albedo_why;
-  if (c.message().empty() && !albedo.IsValid(&albedo_why)) {
-    if (why) *why = "terrain." + albedo_why;
-    return false;
+bool CraterConfig::IsValid(std::string* why) const {
+  if (!config::Validate(*this, why)) return false;
+  std::ostringstream out;
+  if (!(max_diameter_m > min_diameter_m)) {
+    out << "max_diameter_m: " << max_diameter_m << " must be > min_diameter_m (" << min_diameter_m << ")";
+  } else if (!(rim_ratio < depth_ratio)) {
+    out << "rim_ratio: " << rim_ratio << " must be < depth_ratio (" << depth_ratio << ")";
   }
-  if (why) *why = c.message();
-  return c.message().empty();
+  if (why) *why = out.str();
+  return out.str().empty();
+}
+
+bool RockConfig::IsValid(std::string* why) const {
+  if (!config::Validate(*this, why)) return false;
+  std::ostringstream out;
+  if (!(max_diameter_m > min_diameter_m)) {
+    out << "max_diameter_m: " << max_diameter_m << " must be > min_diameter_m (" << min_diameter_m << ")";
+  }
+  if (why) *why = out.str();
+  return out.str().empty();
+}
+
+const config::EnumNames<Preset>& TerrainConfig::PresetNames() {
+  static const config::EnumNames<Preset> names = {
+      {"lab", Preset::kLab}, {"etna", Preset::kEtna}, {"lunar", Preset::kLunar}, {"mars", Preset::kMars}};
+  return names;
+}
+
+bool TerrainConfig::IsValid(std::string* why) const {
+  if (why) why->clear();
+  if (!config::Validate(*this, why)) return false;
+  const double cells = size_m / resolution_m;
+  std::ostringstream out;
+  if (cells > 20000.0) out << "resolution_m: " << resolution_m << " gives more than 20000 cells per side";
+  if (cells < 2.0) out << "resolution_m: " << resolution_m << " gives fewer than 2 cells per side";
+  if (why) *why = out.str();
+  return out.str().empty();
 }
 
 Terrain Generate(const TerrainConfig& config) {
   std::string why;
-  if (!config.IsValid(&why)) throw std::invalid_argument(why);
+  if (!config.IsValid(&why)) throw std::invalid_argument("terrain." + why);
   Terrain t;
   t.config = config;
   const int n = static_cast<int>(std::lround(config.size_m / config.resolution_m)) + 1;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "terrain/albedo.h"
+#include "terrain/config_fields.h"
 #include "terrain/heightfield.h"
 #include "terrain/mesh.h"
 #include "terrain/micro_relief.h"
@@ -27,6 +28,19 @@ struct CraterConfig {
   double depth_ratio = 0.15;      ///< depth / diameter of a fresh simple crater [-]
   double rim_ratio = 0.036;       ///< rim height / diameter [-]
   double freshness_min = 1.0;     ///< each crater's relief is scaled by U(freshness_min, 1): degradation [-]
+  template <class V>
+  void VisitFields(V& v) {
+    using config::Bound;
+    v.Flag("enabled", enabled, "generate a crater population");
+    v.Num("sfd_c", sfd_c, "1/m^2", Bound::Positive(), "size-frequency distribution N(>D) = c D^-b per m^2 (lunar equilibrium 10^-1.1)");
+    v.Num("sfd_b", sfd_b, "-", Bound::Positive(), "size-frequency slope b");
+    v.Num("min_diameter_m", min_diameter_m, "m", Bound::Positive(), "smallest crater generated");
+    v.Num("max_diameter_m", max_diameter_m, "m", Bound::Positive(), "largest crater generated (> min_diameter_m)");
+    v.Num("depth_ratio", depth_ratio, "-", Bound::Open(0.0, 0.5), "depth / diameter of a fresh simple crater");
+    v.Num("rim_ratio", rim_ratio, "-", Bound::ClosedOpen(0.0, 0.5), "rim height / diameter (< depth_ratio)");
+    v.Num("freshness_min", freshness_min, "-", Bound::OpenClosed(0.0, 1.0), "each crater's relief is scaled by U(freshness_min, 1): degradation");
+  }
+  bool IsValid(std::string* why) const;  ///< bounds + max > min diameter, rim below depth
 };
 
 struct RockConfig {
@@ -43,6 +57,24 @@ struct RockConfig {
   int subdivisions = 3;           ///< icosphere subdivision level of a prototype (3: 1280 triangles) [-]
   double detailed_diameter_m = 0.3;  ///< rocks this large use the shape one subdivision finer [m]
   double max_tilt_rad = 0.3;      ///< largest random tilt of a placed rock [rad]
+  template <class V>
+  void VisitFields(V& v) {
+    using config::Bound;
+    v.Flag("enabled", enabled, "scatter rocks");
+    v.Num("k", k, "-", Bound::Open(0.0, 1.0), "Golombek total fractional area covered by rocks");
+    v.Flag("lunar_q", lunar_q, "q = 0.5648 + 0.01285/k (Moon) instead of 1.79 + 0.152/k (Mars)");
+    v.Num("min_diameter_m", min_diameter_m, "m", Bound::Positive(), "smallest rock generated");
+    v.Num("max_diameter_m", max_diameter_m, "m", Bound::Positive(), "largest rock generated (> min_diameter_m)");
+    v.Num("prototypes", prototypes, "-", Bound::Closed(1, 1000), "distinct rock shapes, instanced many times");
+    v.Num("burial", burial, "-", Bound::ClosedOpen(0.0, 1.0), "fraction of rock height below ground");
+    v.Num("flattening", flattening, "-", Bound::Positive(), "height / diameter");
+    v.Num("albedo_mean", albedo_mean, "-", Bound::OpenClosed(0.0, 1.0), "mean rock albedo");
+    v.Num("albedo_spread", albedo_spread, "-", Bound::NonNegative(), "per-rock albedo standard deviation");
+    v.Num("subdivisions", subdivisions, "-", Bound::Closed(0, 4), "icosphere subdivision level of a prototype (3: 1280 triangles)");
+    v.Num("detailed_diameter_m", detailed_diameter_m, "m", Bound::Positive(), "rocks this large use the shape one subdivision finer");
+    v.Angle("max_tilt_deg", max_tilt_rad, Bound::Closed(0.0, 90.0), "largest random tilt of a placed rock");
+  }
+  bool IsValid(std::string* why) const;  ///< bounds + max > min diameter
 };
 
 struct TerrainConfig {
@@ -58,7 +90,25 @@ struct TerrainConfig {
   AlbedoConfig albedo;
   double sky_ambient = 0.05;      ///< sky irradiance relative to the sun's [-] (0 on the Moon)
   double wall_height_m = 0.0;     ///< height of lab walls around the area above z = 0 (0: no walls) [m]
-  bool IsValid(std::string* why) const;
+  /// The preset is listed first: a scenario file's other keys override the preset's defaults.
+  template <class V>
+  void VisitFields(V& v) {
+    using config::Bound;
+    v.Enum("preset", preset, PresetNames(), "surface look whose defaults the other keys override");
+    v.Num("seed", seed, "-", Bound::Any(), "terrain seed (default: the scenario seed)");
+    v.Num("size_m", size_m, "m", Bound::Positive(), "side of the square terrain, centred on the origin");
+    v.Num("resolution_m", resolution_m, "m", Bound::Positive(), "heightfield spacing (2 to 20000 cells per side)");
+    v.Num("relief_m", relief_m, "m", Bound::NonNegative(), "fBm amplitude (standard deviation of height)");
+    v.Num("relief_wavelength_m", relief_wavelength_m, "m", Bound::Positive(), "wavelength of the coarsest fBm octave");
+    v.Num("roughness", roughness, "-", Bound::Open(0.0, 1.0), "fBm gain per octave");
+    v.Num("sky_ambient", sky_ambient, "-", Bound::NonNegative(), "sky irradiance relative to the sun's (0 on the Moon)");
+    v.Num("wall_height_m", wall_height_m, "m", Bound::NonNegative(), "height of lab walls around the area (0: no walls)");
+    v.Sub("craters", craters);
+    v.Sub("rocks", rocks);
+    v.Sub("albedo", albedo);
+  }
+  static const config::EnumNames<Preset>& PresetNames();
+  bool IsValid(std::string* why) const;  ///< bounds + cells per side + every section's IsValid
 };
 
 /// Preset defaults (the preset's look) with size and seed applied.

@@ -15,33 +15,12 @@ const Eigen::Vector3d& GravityWorld() {
   return g;
 }
 
-bool ImuConfig::IsValid(std::string* why) const {
-  const auto fail = [&](const char* name, double value, const char* rule) {
-    if (why) {
-      std::ostringstream out;
-      out << "imu: " << name << " = " << value << " " << rule;
-      *why = out.str();
-    }
-    return false;
-  };
-  if (!(rate_hz > 0.0 && std::isfinite(rate_hz))) return fail("rate_hz", rate_hz, "must be > 0");
-  const std::pair<const char*, double> densities[] = {{"gyro_noise_density", gyro_noise_density},
-                                                      {"accel_noise_density", accel_noise_density},
-                                                      {"gyro_random_walk", gyro_random_walk},
-                                                      {"accel_random_walk", accel_random_walk}};
-  for (const auto& [name, value] : densities)
-    if (!(value >= 0.0 && std::isfinite(value))) return fail(name, value, "must be >= 0");
-  if (!gyro_bias_init.allFinite() || !accel_bias_init.allFinite()) {
-    if (why) *why = "imu: gyro_bias_init and accel_bias_init must be finite";
-    return false;
-  }
-  return true;
-}
+bool ImuConfig::IsValid(std::string* why) const { return terrain::config::Validate(*this, why); }
 
 std::vector<ImuMeasurement> SimulateImu(const Trajectory& trajectory, const ImuConfig& config,
                                         uint64_t seed) {
   std::string why;
-  if (!config.IsValid(&why)) throw std::invalid_argument(why);
+  if (!config.IsValid(&why)) throw std::invalid_argument("imu." + why);
   const double dt = 1.0 / config.rate_hz;
   const int64_t count = static_cast<int64_t>(std::floor(trajectory.duration_s() * config.rate_hz + 1e-9)) + 1;
   const double sqrt_dt = std::sqrt(dt);

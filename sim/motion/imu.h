@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "terrain/config_fields.h"
 #include "sim/motion/trajectory.h"
 
 namespace regolith::sim {
@@ -18,7 +19,19 @@ struct ImuConfig {
   Eigen::Vector3d gyro_bias_init = Eigen::Vector3d::Zero();   ///< [rad/s]
   Eigen::Vector3d accel_bias_init = Eigen::Vector3d::Zero();  ///< [m/s²]
   bool noise = true;                             ///< false: exact values plus the initial biases
-  bool IsValid(std::string* why) const;
+  template <class V>
+  void VisitFields(V& v) {
+    using terrain::config::Bound;
+    v.Num("rate_hz", rate_hz, "Hz", Bound::Positive(), "sample rate");
+    v.Num("gyro_noise_density", gyro_noise_density, "rad/s/sqrt(Hz)", Bound::NonNegative(), "gyroscope white noise");
+    v.Num("accel_noise_density", accel_noise_density, "m/s^2/sqrt(Hz)", Bound::NonNegative(), "accelerometer white noise");
+    v.Num("gyro_random_walk", gyro_random_walk, "rad/s^2/sqrt(Hz)", Bound::NonNegative(), "gyroscope bias random walk");
+    v.Num("accel_random_walk", accel_random_walk, "m/s^3/sqrt(Hz)", Bound::NonNegative(), "accelerometer bias random walk");
+    v.Vec("gyro_bias_init", gyro_bias_init, "rad/s", "gyroscope bias at t = 0");
+    v.Vec("accel_bias_init", accel_bias_init, "m/s^2", "accelerometer bias at t = 0");
+    v.Flag("noise", noise, "false: exact values plus the initial biases");
+  }
+  bool IsValid(std::string* why) const;  ///< = config::Validate
 };
 
 struct ImuMeasurement {

@@ -24,7 +24,7 @@ bool IsDrive(PathSegment::Kind kind) {
 
 bool SegmentIsValid(const PathConfig& config, int i, std::string* why) {
   const PathSegment& seg = config.segments[i];
-  const std::string where = motion::SegmentName(config, i);
+  const std::string where = motion::SegmentName(config, i).substr(std::string("path.").size());  // relative
   using Kind = PathSegment::Kind;
   const bool round = seg.kind == Kind::kArc || seg.kind == Kind::kCircle || seg.kind == Kind::kFigureEight;
   if (round && !(seg.radius_m > 0.0 && std::isfinite(seg.radius_m)))
@@ -56,23 +56,8 @@ bool SegmentIsValid(const PathConfig& config, int i, std::string* why) {
 }  // namespace
 
 bool PathConfig::IsValid(std::string* why) const {
-  if (!vibration.IsValid(why)) return false;
-  const auto positive = [&](double value, const char* name) {
-    return value > 0.0 && std::isfinite(value) ? true : Fail(why, Field("path", name, value, "must be > 0"));
-  };
-  if (!positive(speed_mps, "speed_mps") || !positive(max_accel_mps2, "max_accel_mps2") ||
-      !positive(max_yaw_rate_rps, "max_yaw_rate_rps") ||
-      !positive(max_yaw_accel_rps2, "max_yaw_accel_rps2") || !positive(wheelbase_m, "wheelbase_m") ||
-      !positive(track_m, "track_m") || !positive(smoothing_m, "smoothing_m")) {
-    return false;
-  }
-  if (!(corner_radius_m >= 0.0 && std::isfinite(corner_radius_m)))
-    return Fail(why, Field("path", "corner_radius_m", corner_radius_m, "must be >= 0"));
-  if (!(body_height_m >= 0.0 && std::isfinite(body_height_m)))
-    return Fail(why, Field("path", "body_height_m", body_height_m, "must be >= 0"));
-  if (!start.allFinite() || !std::isfinite(start_heading_rad))
-    return Fail(why, "path: start and start_heading_rad must be finite");
-  if (segments.empty()) return Fail(why, "path: segments is empty");
+  if (!terrain::config::Validate(*this, why)) return false;
+  if (segments.empty()) return Fail(why, "segments: the list is empty");
   for (int i = 0; i < static_cast<int>(segments.size()); ++i)
     if (!SegmentIsValid(*this, i, why)) return false;
   return true;

@@ -127,7 +127,7 @@ struct Trajectory::Impl {
 Trajectory::Trajectory(const PathConfig& config, const terrain::Heightfield& ground)
     : impl_() {
   std::string why;
-  if (!config.IsValid(&why)) throw std::invalid_argument(why);
+  if (!config.IsValid(&why)) throw std::invalid_argument("path." + why);
   impl_ = std::make_unique<Impl>(config);
   if (ground.nx < 2 || ground.ny < 2 || ground.z.size() != static_cast<size_t>(ground.nx) * ground.ny) {
     throw std::invalid_argument("path: the terrain heightfield is empty or inconsistent");

@@ -59,7 +59,24 @@ struct PathConfig {
   double smoothing_m = 0.05;       ///< spline knot spacing; terrain detail below it is smoothed [m]
   VibrationConfig vibration;       ///< ride vibration added to the body pose (images, IMU and truth)
   std::vector<PathSegment> segments;
-  bool IsValid(std::string* why) const;
+  /// The segments are not listed: a scenario file's `segments:` list has its own reader.
+  template <class V>
+  void VisitFields(V& v) {
+    using terrain::config::Bound;
+    v.Vec("start", start, "m", "start position (x east, y north)");
+    v.Angle("start_heading_deg", start_heading_rad, Bound::Closed(-360.0, 360.0), "initial yaw, counter-clockwise from x (east)");
+    v.Num("speed_mps", speed_mps, "m/s", Bound::Positive(), "cruise speed");
+    v.Num("max_accel_mps2", max_accel_mps2, "m/s^2", Bound::Positive(), "accelerate / brake limit");
+    v.Angle("max_yaw_rate_dps", max_yaw_rate_rps, Bound::Positive(), "turn-in-place and corner limit [deg/s]");
+    v.Angle("max_yaw_accel_dps2", max_yaw_accel_rps2, Bound::Positive(), "turn-in-place angular acceleration limit [deg/s^2]");
+    v.Num("corner_radius_m", corner_radius_m, "m", Bound::NonNegative(), "corner blend radius; 0 = speed / max_yaw_rate");
+    v.Num("wheelbase_m", wheelbase_m, "m", Bound::Positive(), "footprint length for roll/pitch from the ground plane");
+    v.Num("track_m", track_m, "m", Bound::Positive(), "lateral wheel spacing of the footprint");
+    v.Num("body_height_m", body_height_m, "m", Bound::NonNegative(), "body origin above the ground plane, along its normal");
+    v.Num("smoothing_m", smoothing_m, "m", Bound::Positive(), "spline knot spacing; terrain detail below it is smoothed");
+    v.Sub("vibration", vibration);
+  }
+  bool IsValid(std::string* why) const;  ///< bounds + a non-empty list of valid segments
 };
 
 struct BodyState {

@@ -10,33 +10,19 @@
 namespace regolith::sim {
 
 bool VibrationConfig::IsValid(std::string* why) const {
-  const auto fail = [&](const char* name, double value, const char* rule) {
-    if (why) {
-      std::ostringstream out;
-      out << "path.vibration: " << name << " = " << value << " " << rule;
-      *why = out.str();
-    }
-    return false;
-  };
-  const std::pair<const char*, double> rms[] = {{"roll_pitch_rms_rad", roll_pitch_rms_rad},
-                                                {"yaw_rms_rad", yaw_rms_rad},
-                                                {"vertical_rms_m", vertical_rms_m},
-                                                {"roughness_scale", roughness_scale}};
-  for (const auto& [name, value] : rms)
-    if (!(value >= 0.0 && std::isfinite(value))) return fail(name, value, "must be >= 0");
-  if (!(roll_pitch_rms_rad < 0.1)) return fail("roll_pitch_rms_rad", roll_pitch_rms_rad, "must be < 0.1");
-  if (!(band_min_hz > 0.0)) return fail("band_min_hz", band_min_hz, "must be > 0");
-  if (!(band_max_hz > band_min_hz && band_max_hz <= 100.0))
-    return fail("band_max_hz", band_max_hz, "must be in (band_min_hz, 100]");
-  if (!(reference_speed_mps > 0.0 && std::isfinite(reference_speed_mps)))
-    return fail("reference_speed_mps", reference_speed_mps, "must be > 0");
-  if (components < 1 || components > 1024) return fail("components", components, "must be in [1, 1024]");
-  return true;
+  if (!terrain::config::Validate(*this, why)) return false;
+  if (band_max_hz > band_min_hz) return true;
+  if (why) {
+    std::ostringstream out;
+    out << "band_max_hz: " << band_max_hz << " must be > band_min_hz (" << band_min_hz << ")";
+    *why = out.str();
+  }
+  return false;
 }
 
 RideVibration::RideVibration(const VibrationConfig& c) {
   std::string why;
-  if (!c.IsValid(&why)) throw std::invalid_argument(why);
+  if (!c.IsValid(&why)) throw std::invalid_argument("path.vibration." + why);
   enabled_ = c.enabled && c.roughness_scale > 0.0;
   if (!enabled_) return;
   terrain::Rng rng(c.seed, "ride_vibration");

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "terrain/config_fields.h"
 #include "sim/motion/bspline.h"
 
 namespace regolith::sim {
@@ -36,7 +37,21 @@ struct VibrationConfig {
   double roughness_scale = 1.0;        ///< multiplies every RMS: terrain roughness vs the default's [-]
   int components = 64;                 ///< sinusoids per channel [-]
   uint64_t seed = 0;                   ///< phases; `regolith simulate` sets the scenario seed [-]
-  bool IsValid(std::string* why) const;
+  /// `seed` is not listed: a scenario derives it from its own seed.
+  template <class V>
+  void VisitFields(V& v) {
+    using terrain::config::Bound;
+    v.Flag("enabled", enabled, "ride vibration added to the body pose (images, IMU and truth)");
+    v.Angle("roll_pitch_rms_deg", roll_pitch_rms_rad, Bound::Closed(0.0, 5.0), "RMS of roll and of pitch");
+    v.Angle("yaw_rms_deg", yaw_rms_rad, Bound::Closed(0.0, 5.0), "RMS of yaw");
+    v.Num("vertical_rms_m", vertical_rms_m, "m", Bound::Closed(0.0, 0.1), "RMS of the body height");
+    v.Num("band_min_hz", band_min_hz, "Hz", Bound::Positive(), "lowest frequency at the reference speed");
+    v.Num("band_max_hz", band_max_hz, "Hz", Bound::Closed(1e-3, 100.0), "highest frequency at the reference speed (> band_min_hz)");
+    v.Num("reference_speed_mps", reference_speed_mps, "m/s", Bound::Positive(), "speed at which the band holds (scales with speed)");
+    v.Num("roughness_scale", roughness_scale, "-", Bound::NonNegative(), "multiplies every RMS: terrain roughness vs the default's");
+    v.Num("components", components, "-", Bound::Closed(1, 1024), "sinusoids per channel");
+  }
+  bool IsValid(std::string* why) const;  ///< bounds + band_max_hz > band_min_hz
 };
 
 /// Channel offsets (kinematics.h PoseChannel order: x, y, z, yaw, pitch, roll) and their first two

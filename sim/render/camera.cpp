@@ -25,22 +25,7 @@ Eigen::Vector2d PinholeCamera::Project(const Eigen::Vector3d& p_cam) const {
   return {fx * xy.x() + cx, fy * xy.y() + cy};
 }
 
-bool StereoRigConfig::IsValid(std::string* why) const {
-  auto fail = [&](const std::string& msg) {
-    if (why) *why = msg;
-    return false;
-  };
-  if (width < 8 || height < 8) return fail("rig: width/height must be >= 8 px, got " +
-                                           std::to_string(width) + "x" + std::to_string(height));
-  if (!(fx > 0.0)) return fail("rig: fx must be > 0, got " + std::to_string(fx));
-  if (!(baseline_m > 0.0)) return fail("rig: baseline_m must be > 0, got " + std::to_string(baseline_m));
-  if (!(mast_m >= 0.0)) return fail("rig: mast_m must be >= 0, got " + std::to_string(mast_m));
-  if (!(std::abs(tilt_rad) < 1.5)) return fail("rig: |tilt| must be < 86 deg, got " +
-                                               std::to_string(tilt_rad) + " rad");
-  if (!(std::abs(k1) < 1.0 && std::abs(k2) < 1.0 && std::abs(p1) < 0.1 && std::abs(p2) < 0.1))
-    return fail("rig: distortion too strong (|k1|,|k2| < 1, |p1|,|p2| < 0.1)");
-  return true;
-}
+bool StereoRigConfig::IsValid(std::string* why) const { return terrain::config::Validate(*this, why); }
 
 PinholeCamera StereoRigConfig::Camera() const {
   PinholeCamera cam;

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <string>
 
+#include "terrain/config_fields.h"
+
 namespace regolith::sim {
 
 struct PinholeCamera {
@@ -30,7 +32,22 @@ struct StereoRigConfig {
   double mast_m = 1.0;         ///< height of the left camera above the body origin [m]
   double tilt_rad = 0.349066;  ///< downward tilt of the optical axis [rad] (20°)
   double k1 = 0.0, k2 = 0.0, p1 = 0.0, p2 = 0.0;  ///< optional distortion (applied when rendering)
-  bool IsValid(std::string* why) const;
+  template <class V>
+  void VisitFields(V& v) {
+    using terrain::config::Bound;
+    v.Num("width", width, "px", Bound::Closed(8, 16384), "image width");
+    v.Num("height", height, "px", Bound::Closed(8, 16384), "image height");
+    v.Num("fx", fx, "px", Bound::Positive(), "focal length (fy = fx)");
+    v.Num("baseline_m", baseline_m, "m", Bound::Positive(), "left-right camera distance");
+    v.Num("mast_m", mast_m, "m", Bound::NonNegative(), "height of the left camera above the body origin");
+    v.Angle("tilt_deg", tilt_rad, Bound::Open(-terrain::config::RadToDeg(1.5), terrain::config::RadToDeg(1.5)),
+            "downward tilt of the optical axis");
+    v.Num("k1", k1, "-", Bound::Open(-1.0, 1.0), "radial distortion k1 (applied when rendering)");
+    v.Num("k2", k2, "-", Bound::Open(-1.0, 1.0), "radial distortion k2");
+    v.Num("p1", p1, "-", Bound::Open(-0.1, 0.1), "tangential distortion p1");
+    v.Num("p2", p2, "-", Bound::Open(-0.1, 0.1), "tangential distortion p2");
+  }
+  bool IsValid(std::string* why) const;  ///< = config::Validate
   PinholeCamera Camera() const;  ///< cx, cy at the image centre
   /// Body (x forward, y left, z up) -> left camera (OpenCV: x right, y down, z forward).
   Eigen::Isometry3d T_body_left() const;

@@ -31,8 +31,8 @@ struct StereoRenderer::State {
 StereoRenderer::StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config)
     : terrain_(terrain), rig_(rig), config_(config) {
   std::string why;
-  if (!rig_.IsValid(&why)) throw std::invalid_argument(why);
-  if (!config_.IsValid(&why)) throw std::invalid_argument(why);
+  if (!rig_.IsValid(&why)) throw std::invalid_argument("rig." + why);
+  if (!config_.IsValid(&why)) throw std::invalid_argument("render." + why);
   scene_ = std::make_unique<RayScene>(terrain);
   state_ = std::make_unique<State>(config_, rig_.Camera());
   state_->camera = rig_.Camera();
@@ -72,7 +72,7 @@ std::shared_ptr<const SunVisibilityMap> SunMapFor(const RayScene& scene, const t
 
 void StereoRenderer::PrepareLighting(const Lighting& lighting) const {
   std::string why;
-  if (!lighting.IsValid(&why)) throw std::invalid_argument(why);
+  if (!lighting.IsValid(&why)) throw std::invalid_argument("lighting." + why);
   if (config_.shadows != ShadowMode::kSunMap) return;
   SunMapFor(*scene_, terrain_, lighting, config_.soft_shadow_samples, &state_->sun_mutex, &state_->sun_maps,
             State::kSunMapCache);
@@ -93,7 +93,7 @@ struct ShadingHandle {
 RenderedView StereoRenderer::TraceRadiance(const Eigen::Isometry3d& T_world_cam, const Lighting& lighting,
                                            uint64_t noise_stream) const {
   std::string why;
-  if (!lighting.IsValid(&why)) throw std::invalid_argument(why);
+  if (!lighting.IsValid(&why)) throw std::invalid_argument("lighting." + why);
   ShadingHandle h;
   ViewShading& sh = h.shading;
   sh.scene = scene_.get();

@@ -17,13 +17,23 @@ enum class Brdf { kLambert, kOrenNayar, kLommelSeeliger, kHapke };
 /// "lambert" | "oren_nayar" | "lommel_seeliger" | "hapke"; throws std::invalid_argument otherwise.
 Brdf ParseBrdf(const std::string& name);
 std::string BrdfName(Brdf brdf);
+const terrain::config::EnumNames<Brdf>& BrdfNames();
 
 struct Lighting {
   double sun_azimuth_rad = 2.356;     ///< clockwise from north (y) towards east (x) [rad]
   double sun_elevation_rad = 0.611;   ///< above the horizon, must be > 0 [rad]
   double sun_angular_radius_rad = 0.0;  ///< 0 = hard shadows; > 0 soft (sun disc ~0.0047) [rad]
   double sky_ambient = -1.0;          ///< sky irradiance / sun's; < 0 = take the terrain preset's [-]
-  bool IsValid(std::string* why) const;
+  template <class V>
+  void VisitFields(V& v) {
+    using terrain::config::Bound;
+    v.Angle("sun_azimuth_deg", sun_azimuth_rad, Bound::Closed(-360.0, 720.0), "clockwise from north (y) towards east (x)");
+    v.Angle("sun_elevation_deg", sun_elevation_rad, Bound::OpenClosed(0.0, 90.0), "above the horizon");
+    v.Angle("sun_angular_radius_deg", sun_angular_radius_rad, Bound::Closed(0.0, 10.0),
+            "0 = hard shadows; > 0 soft (the sun's disc is 0.27)");
+    v.Num("sky_ambient", sky_ambient, "-", Bound::Any(), "sky irradiance / sun's; < 0 = the terrain preset's");
+  }
+  bool IsValid(std::string* why) const;  ///< = config::Validate
   Eigen::Vector3d SunDirectionWorld() const;  ///< unit vector towards the sun
 };
 
@@ -50,6 +60,27 @@ struct SensorConfig {
   double exposure_time_constant_s = 0.5;  ///< [s]
   bool motion_blur = true;        ///< integrate the image over the exposure along the true motion
   int motion_blur_max_taps = 24;  ///< most sub-exposure samples per pixel of the blur [-]
+  template <class V>
+  void VisitFields(V& v) {
+    using terrain::config::Bound;
+    v.Flag("auto_exposure", auto_exposure, "meter so the 99th-percentile radiance maps to ~90 % full well");
+    v.Num("exposure", exposure, "-", Bound::Positive(), "fixed exposure as t / saturation_time_s, if not auto");
+    v.Num("full_well_e", full_well_e, "e-", Bound::Positive(), "electrons at saturation");
+    v.Num("read_noise_e", read_noise_e, "e-", Bound::NonNegative(), "read noise standard deviation");
+    v.Num("gamma", gamma, "-", Bound::Positive(), "output gamma");
+    v.Num("vignetting", vignetting, "-", Bound::Closed(0.0, 1.0), "strength of natural cos^4 vignetting (0 = off)");
+    v.Flag("noise", noise, "shot + read + quantization noise");
+    v.Num("mtf50_cycles_px", mtf50_cycles_px, "cycles/px", Bound::Closed(0.0, 0.5),
+          "lens + pixel MTF50 of a Gaussian PSF: 0 = perfect optics, else >= 0.05");
+    v.Num("saturation_time_s", saturation_time_s, "s", Bound::Positive(), "exposure time at which L/E_sun = 1 fills the full well");
+    v.Num("min_exposure_s", min_exposure_s, "s", Bound::Positive(), "shortest exposure auto-exposure may choose");
+    v.Num("max_exposure_s", max_exposure_s, "s", Bound::OpenClosed(0.0, 1.0), "longest exposure auto-exposure may choose (>= min_exposure_s)");
+    v.Num("exposure_time_constant_s", exposure_time_constant_s, "s", Bound::NonNegative(),
+          "auto-exposure response time constant (0 = instant)");
+    v.Flag("motion_blur", motion_blur, "integrate the image over the exposure along the true motion");
+    v.Num("motion_blur_max_taps", motion_blur_max_taps, "-", Bound::Closed(2, 256), "most sub-exposure samples per pixel of the blur");
+  }
+  bool IsValid(std::string* why) const;  ///< bounds + MTF50 0 or >= 0.05, max >= min exposure
 };
 
 /// How sun visibility is found: a per-sun-direction visibility map over the heightfield vertices
@@ -67,7 +98,20 @@ struct RenderConfig {
   /// Smooth normals, sub-grid micro-relief and footprint-limited albedo (issue 12); false =
   /// Embree's facet normals and full albedo detail, the earlier look, kept for A/B benches.
   bool smooth_shading = true;
-  bool IsValid(std::string* why) const;
+  /// `seed` is not listed: a scenario derives it from its own seed.
+  template <class V>
+  void VisitFields(V& v) {
+    using terrain::config::Bound;
+    v.Enum("brdf", brdf, BrdfNames(), "surface reflectance model");
+    v.Sub("brdf_params", brdf_params);
+    v.Num("spp", samples_per_pixel, "-", Bound::Closed(1, 64), "supersamples per pixel: a square 1, 4, 9, ... 64");
+    v.Enum("shadows", shadows, ShadowModeNames(), "sun visibility: per-sun heightfield map + shadow rays, or shadow rays only");
+    v.Num("soft_shadow_samples", soft_shadow_samples, "-", Bound::Closed(1, 64), "sun-map rays per vertex when the sun has an angular radius");
+    v.Flag("smooth_shading", smooth_shading, "smooth normals, micro-relief and footprint-limited albedo (false: facets)");
+    v.Sub("sensor", sensor);
+  }
+  static const terrain::config::EnumNames<ShadowMode>& ShadowModeNames();
+  bool IsValid(std::string* why) const;  ///< bounds + spp a square + every section's IsValid
 };
 
 struct RenderedView {

@@ -16,18 +16,7 @@ inline float HapkeH(float x, float gamma) { return (1.0f + 2.0f * x) / (1.0f + 2
 
 }  // namespace
 
-bool BrdfParams::IsValid(std::string* why) const {
-  auto fail = [&](const std::string& m) {
-    if (why) *why = m;
-    return false;
-  };
-  if (!(oren_nayar_sigma_rad >= 0.0 && oren_nayar_sigma_rad < 1.5))
-    return fail("brdf: oren_nayar_sigma_rad must be in [0, 1.5), got " + std::to_string(oren_nayar_sigma_rad));
-  if (!(hapke_b0 >= 0.0)) return fail("brdf: hapke_b0 must be >= 0, got " + std::to_string(hapke_b0));
-  if (!(hapke_h > 0.0)) return fail("brdf: hapke_h must be > 0, got " + std::to_string(hapke_h));
-  if (!(std::abs(hapke_hg_b) < 1.0)) return fail("brdf: |hapke_hg_b| must be < 1, got " + std::to_string(hapke_hg_b));
-  return true;
-}
+bool BrdfParams::IsValid(std::string* why) const { return terrain::config::Validate(*this, why); }
 
 Reflectance::Reflectance(Brdf brdf, const BrdfParams& params) : brdf_(brdf), params_(params) {
   const double s2 = params.oren_nayar_sigma_rad * params.oren_nayar_sigma_rad;

@@ -3,6 +3,8 @@
 // plane facing the sun), i.e. L / E_sun = f_r · cos(i). DESIGN.md §4 sim/ (BRDF selectable).
 #include <string>
 
+#include "terrain/config_fields.h"
+
 namespace regolith::sim {
 
 enum class Brdf;
@@ -12,7 +14,16 @@ struct BrdfParams {
   double hapke_b0 = 1.0;   ///< Hapke opposition surge amplitude B0 (lunar regolith ~1) [-]
   double hapke_h = 0.06;   ///< Hapke opposition surge width h (lunar ~0.06) [-]
   double hapke_hg_b = 0.25;  ///< Henyey–Greenstein asymmetry, > 0 = backscattering [-]
-  bool IsValid(std::string* why) const;
+  template <class V>
+  void VisitFields(V& v) {
+    using terrain::config::Bound;
+    v.Angle("oren_nayar_sigma_deg", oren_nayar_sigma_rad, Bound::ClosedOpen(0.0, terrain::config::RadToDeg(1.5)),
+            "Oren-Nayar facet slope standard deviation");
+    v.Num("hapke_b0", hapke_b0, "-", Bound::NonNegative(), "Hapke opposition surge amplitude B0 (lunar regolith ~1)");
+    v.Num("hapke_h", hapke_h, "-", Bound::Positive(), "Hapke opposition surge width h (lunar ~0.06)");
+    v.Num("hapke_hg_b", hapke_hg_b, "-", Bound::Open(-1.0, 1.0), "Henyey-Greenstein asymmetry, > 0 = backscattering");
+  }
+  bool IsValid(std::string* why) const;  ///< = config::Validate
 };
 
 /// Geometry of one shading point: cosines against the unit normal and the sun-viewer angle.

@@ -34,8 +34,12 @@ int Run(const RenderArgs& a) {
   lighting.sun_azimuth_rad = a.sun_azimuth_deg * kDeg;
   lighting.sun_elevation_rad = a.sun_elevation_deg * kDeg;
   lighting.sun_angular_radius_rad = a.sun_radius_deg * kDeg;
+  if (!(a.sun_elevation_deg > 0.0)) {
+    throw std::invalid_argument("--sun-elevation " + std::to_string(a.sun_elevation_deg) +
+                                ": the sun is below the horizon (must be in (0, 90] deg)");
+  }
   std::string why;
-  if (!lighting.IsValid(&why)) throw std::invalid_argument(why);
+  if (!lighting.IsValid(&why)) throw std::invalid_argument("lighting." + why);
   if (a.shadows != "map" && a.shadows != "rays")
     throw std::invalid_argument("--shadows must be map or rays, got '" + a.shadows + "'");
   sim::RenderConfig config;

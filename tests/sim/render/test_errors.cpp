@@ -13,7 +13,7 @@ namespace {
 TEST(Errors, SunBelowTheHorizon) {
   std::string why;
   EXPECT_FALSE(testing::Sun(0, 0).IsValid(&why));
-  EXPECT_NE(why.find("sun below the horizon"), std::string::npos) << why;
+  EXPECT_EQ(why, "sun_elevation_deg: 0 must be in (0, 90]");
   EXPECT_FALSE(testing::Sun(0, -5).IsValid(&why));
   const terrain::Terrain t = testing::MakeTerrain(2.0, 0.1, [](double, double) { return 0.0; });
   const StereoRenderer r(t, testing::SmallRig(), RenderConfig{});
@@ -29,11 +29,11 @@ TEST(Errors, BadConfigsAreRejectedWithTheField) {
   RenderConfig c;
   c.samples_per_pixel = 3;
   EXPECT_FALSE(c.IsValid(&why));
-  EXPECT_NE(why.find("samples_per_pixel"), std::string::npos) << why;
+  EXPECT_EQ(why, "spp: 3 must be a square: 1, 4, 9, ... 64");
   StereoRigConfig rig;
   rig.baseline_m = -0.1;
   EXPECT_FALSE(rig.IsValid(&why));
-  EXPECT_NE(why.find("baseline_m"), std::string::npos) << why;
+  EXPECT_EQ(why, "baseline_m: -0.1 must be > 0");
   const terrain::Terrain t = testing::MakeTerrain(2.0, 0.1, [](double, double) { return 0.0; });
   EXPECT_THROW(StereoRenderer(t, rig, RenderConfig{}), std::invalid_argument);
   terrain::Terrain broken = t;
