@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "slam/common/stopwatch.h"
+#include "slam/pipeline/matcher_factory.h"
 
 namespace regolith::slam {
 namespace {
@@ -26,13 +27,34 @@ std::string CheckMatch(const MatchResult& m) {
   return "";
 }
 
+/// config.matching is the one source of which built-in matchers run: the given matchers' built-in
+/// modalities ("3d", "kf") must be exactly the strategy's (custom modalities may be added).
+void CheckMatchersFitStrategy(const PipelineConfig& config, const std::vector<std::unique_ptr<LoopMatcher>>& matchers) {
+  std::vector<std::string> built_in;
+  for (const auto& m : matchers) {
+    if (!m) throw std::invalid_argument("BackEnd: null matcher");
+    if (m->Modality() == "3d" || m->Modality() == "kf") built_in.push_back(m->Modality());
+  }
+  const std::vector<std::string> expected = StrategyModalities(config.matching);
+  if (built_in == expected) return;
+  auto list = [](const std::vector<std::string>& names) {
+    std::string out;
+    for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+    return "{" + out + "}";
+  };
+  throw std::invalid_argument("BackEnd: the matchers " + list(built_in) + " disagree with matching: " +
+                              ToString(config.matching) + " (which runs " + list(expected) + ")");
+}
+
 }  // namespace
 
 BackEnd::BackEnd(const PipelineConfig& config, std::vector<std::unique_ptr<LoopMatcher>> matchers)
     : config_(CheckedPipelineConfig(config)),
       candidate_queue_(config.candidates),
       matchers_(std::move(matchers)),
-      graph_(config.graph) {}
+      graph_(config.graph) {
+  CheckMatchersFitStrategy(config_, matchers_);
+}
 
 void BackEnd::AddSubmap(const SubmapPtr& submap) {
   if (!submap) throw std::invalid_argument("BackEnd: null submap");

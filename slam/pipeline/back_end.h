@@ -49,7 +49,8 @@ struct BackEndTimings {
 
 class BackEnd {
  public:
-  /// Throws std::invalid_argument for an invalid config.
+  /// Throws std::invalid_argument for an invalid config, or matchers whose built-in modalities
+  /// ("3d", "kf") are not exactly those of config.matching (other modalities may be added).
   BackEnd(const PipelineConfig& config, std::vector<std::unique_ptr<LoopMatcher>> matchers);
 
   /// A closed submap (ids in order from 0): graph node and odometry edge, candidates, matches.

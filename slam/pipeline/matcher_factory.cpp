@@ -19,17 +19,9 @@ std::vector<std::string> StrategyModalities(MatchingStrategy strategy) {
 
 std::unique_ptr<LoopMatcher> MakeMatcher(const std::string& modality, const PipelineConfig& config,
                                          MatcherCaches* caches) {
-  (void)config;
-  (void)caches;
-  // One line per implemented matcher, e.g.
-  //   if (modality == "3d") return std::make_unique<Match3D>(config.match3d, caches->Get<Match3DCache>("3d"));
+  // One line per matcher.
   if (modality == "3d") return MakeMatch3dMatcher(config.match3d, caches->Get<Match3dFeatureCache>("3d"));
   if (modality == "kf") return MakeKfMatcher(config.matchkf, caches->Get<KeyframeBowCache>("kf"));
-  if (modality == "3d" || modality == "kf") {
-    throw std::invalid_argument("matching modality '" + modality +
-                                "' is not implemented yet (its LoopMatcher is not registered in "
-                                "slam/pipeline/matcher_factory.cpp)");
-  }
   throw std::invalid_argument("matching modality '" + modality + "' is not one of 3d, kf");
 }
 

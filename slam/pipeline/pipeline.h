@@ -18,7 +18,9 @@ class Pipeline {
   /// std::invalid_argument for an invalid config or calibration, or a strategy whose matcher
   /// is not implemented.
   Pipeline(const PipelineConfig& config, const StereoCalibration& calib, std::unique_ptr<Odometry> odometry);
-  /// Exactly the given matchers (tests, custom matchers); config.matching is not consulted.
+  /// The given matchers (tests, custom matchers). config.matching stays the one source of the
+  /// built-in ones: their modalities ("3d", "kf") must be the strategy's, or this throws
+  /// std::invalid_argument naming both; matchers of other modalities may be added.
   Pipeline(const PipelineConfig& config, const StereoCalibration& calib,
            std::unique_ptr<Odometry> odometry, std::vector<std::unique_ptr<LoopMatcher>> matchers);
 

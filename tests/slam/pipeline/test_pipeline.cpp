@@ -266,6 +266,23 @@ class BrokenMatcher : public LoopMatcher {
   }
 };
 
+TEST(Pipeline, MatchersThatDisagreeWithTheStrategyAreRefused) {
+  PipelineConfig config;
+  config.matching = MatchingStrategy::k3d;
+  try {
+    Pipeline(config, MakeCalibration(), std::make_unique<SimulatedOdometry>(SimulatedOdometryConfig{}), {});
+    FAIL() << "no 3d matcher given for matching: 3d";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "BackEnd: the matchers {} disagree with matching: 3d (which runs {3d})");
+  }
+  std::vector<std::unique_ptr<LoopMatcher>> custom;
+  custom.push_back(std::make_unique<BrokenMatcher>());
+  config.matching = MatchingStrategy::kNone;
+  EXPECT_NO_THROW(Pipeline(config, MakeCalibration(), std::make_unique<SimulatedOdometry>(SimulatedOdometryConfig{}),
+                           std::move(custom)))
+      << "a custom modality beside the strategy's (none) is allowed";
+}
+
 TEST(Pipeline, AnInvalidMatcherResultIsRecordedAsRejected) {
   SimulatedOdometryConfig drift;
   auto odometry = std::make_unique<SimulatedOdometry>(drift);
