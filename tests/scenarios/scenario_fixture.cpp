@@ -48,4 +48,23 @@ Eigen::Isometry3d GroundTruthAt(const slam::io::EurocDataset& dataset, int64_t t
   return T;
 }
 
+Eigen::Isometry3d TrueSubmapPose(const SimulatedRun& run, const slam::Submap& submap) {
+  const Eigen::Isometry3d T_world_body = GroundTruthAt(*run.dataset, submap.first_t_ns);
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d x = (T_world_body.linear().col(0) - z * z.dot(T_world_body.linear().col(0))).normalized();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() << x, z.cross(x), z;
+  T.translation() = T_world_body.translation();
+  return T;
+}
+
+LoopError ErrorAgainstTruth(const SimulatedRun& run, int64_t query_id, int64_t match_id,
+                            const Eigen::Isometry3d& T_query_match) {
+  const auto& submaps = run.slam.pipeline->submaps();
+  const Eigen::Isometry3d T_true = TrueSubmapPose(run, *submaps.at(query_id)).inverse() *
+                                   TrueSubmapPose(run, *submaps.at(match_id));
+  const Eigen::Isometry3d d = T_true.inverse() * T_query_match;
+  return {d.translation().norm(), Eigen::AngleAxisd(d.rotation()).angle()};
+}
+
 }  // namespace regolith::scenarios::testing

@@ -24,4 +24,15 @@ const SimulatedRun& GetRun(const std::string& scenario_file, bool quick, const s
 /// Ground-truth body pose at t_ns (linear/slerp between the two neighbours).
 Eigen::Isometry3d GroundTruthAt(const slam::io::EurocDataset& dataset, int64_t t_ns);
 
+/// The submap frame of the ground truth: the body pose at the submap's first frame, gravity
+/// aligned (z up, x = body x made horizontal), as SubmapBuilder defines it.
+Eigen::Isometry3d TrueSubmapPose(const SimulatedRun& run, const slam::Submap& submap);
+
+struct LoopError {
+  double trans_m, rot_rad;
+};
+/// Error of a loop constraint T_query_match against the true relative pose of the two submaps.
+LoopError ErrorAgainstTruth(const SimulatedRun& run, int64_t query_id, int64_t match_id,
+                            const Eigen::Isometry3d& T_query_match);
+
 }  // namespace regolith::scenarios::testing

@@ -19,31 +19,6 @@ const SimulatedRun& LabLong3dRun() {
   return GetRun("scenarios/lab_long.yaml", /*quick=*/true, "lab_long_quick_3d", settings);
 }
 
-// The submap frame of the ground truth: the body pose at the submap's first frame, gravity
-// aligned (z up, x = body x made horizontal), as SubmapBuilder defines it.
-Eigen::Isometry3d TrueSubmapPose(const SimulatedRun& run, const slam::Submap& submap) {
-  const Eigen::Isometry3d T_world_body = GroundTruthAt(*run.dataset, submap.first_t_ns);
-  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d x = (T_world_body.linear().col(0) - z * z.dot(T_world_body.linear().col(0))).normalized();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() << x, z.cross(x), z;
-  T.translation() = T_world_body.translation();
-  return T;
-}
-
-struct PoseError {
-  double trans_m, rot_rad;
-};
-
-PoseError ErrorAgainstTruth(const SimulatedRun& run, int64_t query_id, int64_t match_id,
-                            const Eigen::Isometry3d& T_query_match) {
-  const auto& submaps = run.slam.pipeline->submaps();
-  const Eigen::Isometry3d T_true = TrueSubmapPose(run, *submaps.at(query_id)).inverse() *
-                                   TrueSubmapPose(run, *submaps.at(match_id));
-  const Eigen::Isometry3d d = T_true.inverse() * T_query_match;
-  return {d.translation().norm(), Eigen::AngleAxisd(d.rotation()).angle()};
-}
-
 TEST(ScenarioMatch3d, QuickLabLongAcceptsLoopsAndNoneIsWrong) {
   const SimulatedRun& run = LabLong3dRun();
   int accepted = 0;
@@ -56,7 +31,7 @@ TEST(ScenarioMatch3d, QuickLabLongAcceptsLoopsAndNoneIsWrong) {
       continue;
     }
     ++accepted;
-    const PoseError e = ErrorAgainstTruth(run, c.query_id, c.match_id, c.T_query_match);
+    const LoopError e = ErrorAgainstTruth(run, c.query_id, c.match_id, c.T_query_match);
     std::printf("accepted %ld-%ld: error %.3f m, %.2f deg\n", static_cast<long>(c.query_id),
                 static_cast<long>(c.match_id), e.trans_m, e.rot_rad / kDeg);
     EXPECT_LT(e.trans_m, 0.3) << "loop " << c.query_id << "-" << c.match_id;
@@ -87,7 +62,7 @@ TEST(ScenarioMatch3d, DISABLED_BestOverlappingRevisitPairIsAcceptedAndAccurate) 
   slam::Match3dMatcher matcher(slam::Match3dConfig{});
   const slam::MatchResult r = matcher.Match(query, match, prior);
   ASSERT_TRUE(r.accepted) << "pair " << best->query_id << "-" << best->match_id << ": " << r.reason;
-  const PoseError e = ErrorAgainstTruth(run, best->query_id, best->match_id, r.T_query_match);
+  const LoopError e = ErrorAgainstTruth(run, best->query_id, best->match_id, r.T_query_match);
   EXPECT_LT(e.trans_m, 0.10) << "pair " << best->query_id << "-" << best->match_id;
   EXPECT_LT(e.rot_rad, 2.0 * kDeg) << "pair " << best->query_id << "-" << best->match_id;
   EXPECT_EQ(r.cov.llt().info(), Eigen::Success);
