@@ -1,6 +1,8 @@
 #include "terrain/export.h"
 
 #include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfDoubleAttribute.h>
+#include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
@@ -15,6 +17,12 @@
 
 namespace regolith::terrain {
 namespace {
+
+/// The grid layout, in words, for the EXR header and terrain.yaml.
+constexpr const char* kGridLayout =
+    "pixel (col, row) is the grid point x = x0_m + col * spacing_m, y = y0_m - row * spacing_m "
+    "(row 0 = north, columns west to east; world x east, y north, z up)";
+
 
 void Append(const Mesh& part, const Eigen::Affine3f& T_world_part, Mesh* out) {
   const int base = static_cast<int>(out->vertices.size());
@@ -68,8 +76,12 @@ void WritePly(const Mesh& mesh, const std::string& path) {
   if (!out) throw std::runtime_error("cannot write " + path + " (write failed)");
 }
 
+GridGeoref GeorefOf(const Heightfield& height) {
+  return {height.origin_x_m, height.origin_y_m + (height.ny - 1) * height.resolution_m, height.resolution_m};
+}
+
 FloatImage HeightImage(const Heightfield& height) {
-  FloatImage image{height.nx, height.ny, std::vector<float>(height.z.size())};
+  FloatImage image{height.nx, height.ny, std::vector<float>(height.z.size()), GeorefOf(height)};
   for (int row = 0; row < height.ny; ++row)
     for (int col = 0; col < height.nx; ++col)
       image.pixels[static_cast<size_t>(row) * height.nx + col] = height.At(col, height.ny - 1 - row);
@@ -78,7 +90,7 @@ FloatImage HeightImage(const Heightfield& height) {
 
 FloatImage AlbedoImage(const Terrain& terrain) {
   const Heightfield& h = terrain.height;
-  FloatImage image{h.nx, h.ny, std::vector<float>(h.z.size())};
+  FloatImage image{h.nx, h.ny, std::vector<float>(h.z.size()), GeorefOf(h)};
   tbb::parallel_for(0, h.ny, [&](int row) {
     const int iy = h.ny - 1 - row;
     for (int ix = 0; ix < h.nx; ++ix) {
@@ -95,6 +107,12 @@ void WriteExr(const FloatImage& image, const std::string& path, const std::strin
     Imf::Header header(image.width, image.height);
     header.compression() = Imf::ZIP_COMPRESSION;
     header.channels().insert(channel, Imf::Channel(Imf::FLOAT));
+    if (image.georef.spacing_m > 0.0) {
+      header.insert("regolith.x0_m", Imf::DoubleAttribute(image.georef.x0_m));
+      header.insert("regolith.y0_m", Imf::DoubleAttribute(image.georef.y0_m));
+      header.insert("regolith.spacing_m", Imf::DoubleAttribute(image.georef.spacing_m));
+      header.insert("regolith.layout", Imf::StringAttribute(kGridLayout));
+    }
     Imf::OutputFile file(path.c_str(), header);
     Imf::FrameBuffer frame;
     frame.insert(channel, Imf::Slice(Imf::FLOAT, const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data())),
@@ -122,10 +140,39 @@ FloatImage ReadExr(const std::string& path, const std::string& channel) {
     frame.insert(channel, Imf::Slice(Imf::FLOAT, base, sizeof(float), sizeof(float) * image.width));
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);
+    const auto* x0 = file.header().findTypedAttribute<Imf::DoubleAttribute>("regolith.x0_m");
+    const auto* y0 = file.header().findTypedAttribute<Imf::DoubleAttribute>("regolith.y0_m");
+    const auto* spacing = file.header().findTypedAttribute<Imf::DoubleAttribute>("regolith.spacing_m");
+    if (x0 && y0 && spacing) image.georef = {x0->value(), y0->value(), spacing->value()};
     return image;
   } catch (const std::exception& e) {
     throw std::runtime_error("cannot read " + path + ": " + e.what());
   }
+}
+
+void WriteTerrainYaml(const Terrain& terrain, const std::string& path) {
+  std::ofstream out = OpenForWriting(path);
+  const Heightfield& h = terrain.height;
+  const GridGeoref g = GeorefOf(h);
+  char text[1024];
+  std::snprintf(text, sizeof(text),
+                "# Layout of height.exr and albedo.exr (written by regolith terrain).\n"
+                "# %s\n"
+                "preset: %s\n"
+                "seed: %llu\n"
+                "size_m: %.17g\n"
+                "width: %d           # columns, west to east (+x)\n"
+                "height: %d          # rows, north to south (-y)\n"
+                "spacing_m: %.17g    # grid spacing along x and y [m]\n"
+                "x0_m: %.17g         # world x of column 0 [m]\n"
+                "y0_m: %.17g         # world y of row 0 [m]\n"
+                "height_exr: {channel: Y, unit: m, meaning: terrain height z (world frame, z up)}\n"
+                "albedo_exr: {channel: Y, unit: '-', meaning: ground albedo at the grid point}\n",
+                kGridLayout, PresetName(terrain.config.preset).c_str(),
+                static_cast<unsigned long long>(terrain.config.seed), terrain.config.size_m, h.nx, h.ny,
+                g.spacing_m, g.x0_m, g.y0_m);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path + " (write failed)");
 }
 
 void WriteRocksCsv(const std::vector<RockInstance>& rocks, const std::string& path) {

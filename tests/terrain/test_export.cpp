@@ -1,6 +1,8 @@
 // PLY / EXR / CSV writers: sizes, headers, round trips and errors naming the path.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <filesystem>
 #include <functional>
 #include <fstream>
@@ -73,6 +75,40 @@ TEST(Export, ExrRoundTripNorthUp) {
   const float x = static_cast<float>(t.height.origin_x_m + 5 * t.height.resolution_m);
   const float y = static_cast<float>(t.height.origin_y_m + (t.height.ny - 1) * t.height.resolution_m);
   EXPECT_EQ(albedo.pixels[5], t.albedo.At(Eigen::Vector3f(x, y, t.height.At(5, t.height.ny - 1))));
+}
+
+TEST(Export, GridsCarryTheirGeoreferenceInTheExrHeaderAndTerrainYaml) {
+  const Terrain t = SmallTerrain();
+  const std::string dir = TempDir("georef").string();
+  WriteExr(HeightImage(t.height), dir + "/height.exr");
+  const FloatImage back = ReadExr(dir + "/height.exr");
+  ASSERT_GT(back.georef.spacing_m, 0.0) << "the header carries the georeference";
+  EXPECT_EQ(back.georef.spacing_m, t.height.resolution_m);
+  // Every pixel's value is the heightfield at the world point the georeference names.
+  for (const auto& [col, row] : {std::pair{0, 0}, {3, 1}, {back.width - 1, back.height - 1}, {7, back.height / 2}}) {
+    const double x = back.georef.x0_m + col * back.georef.spacing_m;
+    const double y = back.georef.y0_m - row * back.georef.spacing_m;
+    EXPECT_NEAR(back.pixels[static_cast<size_t>(row) * back.width + col], t.height.HeightAt(x, y), 1e-5)
+        << "pixel (" << col << ", " << row << ") at world (" << x << ", " << y << ")";
+  }
+  EXPECT_NEAR(back.georef.x0_m, -t.config.size_m / 2, 1e-9) << "column 0 is the west edge";
+  EXPECT_NEAR(back.georef.y0_m, t.config.size_m / 2, 1e-9) << "row 0 is the north edge";
+  WriteTerrainYaml(t, dir + "/terrain.yaml");
+  std::ifstream in(dir + "/terrain.yaml");
+  std::map<std::string, std::string> keys;
+  for (std::string line; std::getline(in, line);) {
+    const size_t colon = line.find(':');
+    if (line.empty() || line[0] == '#' || colon == std::string::npos) continue;
+    std::string value = line.substr(colon + 1);
+    value = value.substr(value.find_first_not_of(' '));
+    keys[line.substr(0, colon)] = value.substr(0, value.find(' '));
+  }
+  EXPECT_EQ(std::stod(keys["x0_m"]), back.georef.x0_m);
+  EXPECT_EQ(std::stod(keys["y0_m"]), back.georef.y0_m);
+  EXPECT_EQ(std::stod(keys["spacing_m"]), back.georef.spacing_m);
+  EXPECT_EQ(std::stoi(keys["width"]), back.width);
+  EXPECT_EQ(std::stoi(keys["height"]), back.height);
+  EXPECT_EQ(keys["preset"], PresetName(t.config.preset));
 }
 
 TEST(Export, RocksCsv) {

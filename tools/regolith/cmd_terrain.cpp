@@ -1,4 +1,5 @@
-// `regolith terrain`: generate a preset terrain and write mesh.ply, height.exr, albedo.exr, rocks.csv.
+// `regolith terrain`: generate a preset terrain and write mesh.ply, height.exr, albedo.exr, rocks.csv,
+// terrain.yaml (the grids' georeference).
 #include <chrono>
 #include <filesystem>
 #include <memory>
@@ -44,19 +45,20 @@ int Run(const TerrainArgs& args) {
   terrain::WriteExr(terrain::AlbedoImage(t), (out / "albedo.exr").string());
   progress.Update(4);
   terrain::WriteRocksCsv(t.rocks, (out / "rocks.csv").string());
+  terrain::WriteTerrainYaml(t, (out / "terrain.yaml").string());
   progress.Update(5);
   progress.Finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "terrain " << args.preset << " seed " << args.seed << ": " << t.height.nx << "x" << t.height.ny
             << " grid at " << config.resolution_m << " m, " << t.craters.size() << " craters, " << t.rocks.size()
             << " rocks, " << mesh.triangles.size() << " triangles (" << seconds << " s)\n";
-  for (const char* name : {"mesh.ply", "height.exr", "albedo.exr", "rocks.csv"})
+  for (const char* name : {"mesh.ply", "height.exr", "albedo.exr", "rocks.csv", "terrain.yaml"})
     std::cout << "  " << (out / name).string() << "\n";
   return 0;
 }
 
 const regolith::tools::CommandRegistrar kTerrain{
-    "terrain", "Generate a procedural terrain and write mesh.ply, height.exr, albedo.exr, rocks.csv",
+    "terrain", "Generate a procedural terrain and write mesh.ply, height.exr, albedo.exr, rocks.csv, terrain.yaml",
     [](CLI::App& sub) {
       auto args = std::make_shared<TerrainArgs>();
       sub.add_option("--preset", args->preset, "lab | etna | lunar | mars")->capture_default_str();
