@@ -15,11 +15,14 @@
 #include "sim/export/ground_truth.h"
 #include "sim/export/kitti_writer.h"
 #include "sim/export/orbslam_settings.h"
+#include "sim/export/tum_rgbd_writer.h"
 #include "sim/motion/imu.h"
 #include "sim/motion/trajectory.h"
 #include "sim/render/exposure.h"
 #include "sim/render/renderer.h"
+#include "scenarios/adapter.h"
 #include "slam/common/stopwatch.h"
+#include "slam/frontend/stereo_depth.h"
 #include "terrain/terrain.h"
 
 namespace regolith::scenarios {
@@ -90,7 +93,7 @@ namespace {
 
 /// Every file and folder SimulateToDataset writes at the top of `out_dir`.
 constexpr const char* kDatasetEntries[] = {
-    "mav0", "kitti", "depth", "frame_overlap.csv", "groundtruth.tum", "timestamps.txt",
+    "mav0", "kitti", "depth", "tum_rgbd", "frame_overlap.csv", "groundtruth.tum", "timestamps.txt",
     "scenario.yaml", "orbslam3_stereo_inertial.yaml"};
 
 /// Removes what an earlier run wrote into `out_dir` (only the entries above; other files stay):
@@ -114,7 +117,18 @@ struct FrameSinks {
   sim::KittiWriter* kitti;
   std::string depth_dir;
   sim::FrameOverlap* overlap;
+  sim::TumRgbdWriter* rgbd;              ///< with exact depth, or SGM depth when rgbd_sgm
+  bool rgbd_sgm = false;
+  slam::StereoCalibration calib;         ///< for SGM depth (the rig is undistorted then)
+  slam::StereoDepthConfig depth_config;  ///< for SGM depth
 };
+
+/// The depth a TUM RGB-D frame carries: the renderer's exact z-depth, or SGM's.
+cv::Mat RgbdDepth(const sim::StereoPair& pair, const FrameSinks& sinks) {
+  if (!sinks.rgbd_sgm) return pair.left.depth;
+  const cv::Mat disparity = slam::ComputeDisparity(pair.left.image, pair.right.image, sinks.depth_config);
+  return slam::DisparityToDepth(disparity, sinks.calib);
+}
 
 void WriteFrame(int64_t t_ns, const sim::StereoPair& pair, const FrameSinks& sinks,
                 SimulateTimings* time) {
@@ -129,6 +143,9 @@ void WriteFrame(int64_t t_ns, const sim::StereoPair& pair, const FrameSinks& sin
         if (!sinks.depth_dir.empty()) {
           sim::WriteDepthExr(sinks.depth_dir + "/" + std::to_string(t_ns) + ".exr", pair.left.depth);
         }
+      },
+      [&] {
+        if (sinks.rgbd) sinks.rgbd->AddFrame(t_ns, pair.left.image, RgbdDepth(pair, sinks), pair.T_world_left);
       });
   time->write_s += SecondsSince(t0);
   if (sinks.overlap) {
@@ -188,6 +205,13 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   } else if (options.write_kitti) {
     kitti = std::make_unique<sim::KittiWriter>(out_dir + "/kitti", s.rig);
   }
+  std::unique_ptr<sim::TumRgbdWriter> rgbd;
+  if (!options.rgbd_depth.empty()) {
+    if (options.rgbd_depth != "exact" && options.rgbd_depth != "sgm") {
+      throw std::invalid_argument("rgbd depth '" + options.rgbd_depth + "' must be exact or sgm");
+    }
+    rgbd = std::make_unique<sim::TumRgbdWriter>(out_dir + "/tum_rgbd", s.rig, s.camera_rate_hz);
+  }
   const std::string depth_dir = out_dir + "/depth";
   if (options.write_depth) std::filesystem::create_directories(depth_dir);
   Scenario effective = s;  // the values in effect include the command line's frame cap
@@ -206,7 +230,13 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
 
   sim::FrameOverlap overlap(s.rig.Camera(), options.overlap);
   FrameSinks sinks{&euroc, kitti.get(), options.write_depth ? depth_dir : "",
-                   options.compute_overlap ? &overlap : nullptr};
+                   options.compute_overlap ? &overlap : nullptr, rgbd.get(), options.rgbd_depth == "sgm",
+                   ToCalibration(s.rig), slam::StereoDepthConfig{}};
+  if (sinks.rgbd_sgm) {
+    if (const std::string why = slam::ConfigFitsCalibration(sinks.depth_config, sinks.calib); !why.empty()) {
+      throw std::invalid_argument("--rgbd-depth sgm: " + why);
+    }
+  }
   std::vector<int64_t> frame_t_ns;
   std::vector<Eigen::Isometry3d> frame_T_world_body;
   FrameSource frame_source(s, trajectory, renderer);
@@ -230,6 +260,7 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   euroc.WriteGroundTruth(truth);
   euroc.WriteTimestamps(out_dir + "/timestamps.txt");
   sim::WriteTumTrajectory(out_dir + "/groundtruth.tum", frame_t_ns, frame_T_world_body);
+  if (rgbd) rgbd->WriteGroundTruth();
   time.write_s += SecondsSince(t0);
 
   if (options.compute_overlap) {

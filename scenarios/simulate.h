@@ -20,6 +20,10 @@ struct SimulateOptions {
   bool write_kitti = true;         ///< also write DIR/kitti/ (skipped with a notice if distorted)
   bool write_depth = true;         ///< write DIR/depth/<t_ns>.exr
   bool compute_overlap = true;     ///< write DIR/frame_overlap.csv
+  /// DIR/tum_rgbd/ (TUM RGB-D layout, sim/export/tum_rgbd_writer.h) with the depth of: "" = not
+  /// written, "exact" = the renderer's z-depth, "sgm" = the SLAM core's SGM depth (default
+  /// StereoDepthConfig) from the stereo pair, as an RGB-D system on the rover would get it.
+  std::string rgbd_depth;
   sim::FrameOverlapConfig overlap;
 };
 
@@ -72,7 +76,7 @@ class FrameSource {
 };
 
 /// Simulates `scenario` into `out_dir`; `progress(done, total)` is called after every frame.
-/// What an earlier run wrote there (mav0/, kitti/, depth/ and the top-level dataset files) is
+/// What an earlier run wrote there (mav0/, kitti/, depth/, tum_rgbd/ and the top-level dataset files) is
 /// removed first; any other file in `out_dir` is left alone.
 /// Throws std::exception with a one-line message on any failure.
 SimulateResult SimulateToDataset(const Scenario& scenario, const std::string& out_dir,

@@ -3,13 +3,18 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "scenarios/scenario_yaml.h"
 #include "scenarios/simulate.h"
+#include "sim/export/depth_exr.h"
+#include "sim/export/tum_rgbd_writer.h"
 
 namespace regolith::scenarios {
 namespace fs = std::filesystem;
@@ -82,6 +87,124 @@ TEST(SimulateDataset, DistortedRigSkipsKittiWithANotice) {
   const std::string text((std::istreambuf_iterator<char>(cam0)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text.find("(rectified)"), std::string::npos) << text;
   fs::remove_all(dir);
+}
+
+/// The lines of a TUM list without its '#' header lines.
+std::vector<std::string> ListRows(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] != '#') rows.push_back(line);
+  }
+  return rows;
+}
+
+/// The scenario for RGB-D exports: an image wide enough for SGM's 64 disparities.
+Scenario RgbdScenario() {
+  Scenario s = ParseScenarioText(kTiny, "tiny.yaml");
+  s.rig.width = 160;
+  s.rig.height = 120;
+  s.rig.fx = 120;
+  return s;
+}
+
+TEST(SimulateDataset, TumRgbdWithExactDepthReadsBackThroughOpenCvAsMetres) {
+  const Scenario s = RgbdScenario();
+  const std::string dir = TempDir("rgbd_exact");
+  SimulateOptions options;
+  options.compute_overlap = false;
+  options.max_frames = 2;
+  options.rgbd_depth = "exact";
+  ASSERT_EQ(SimulateToDataset(s, dir, options).frames, 2);
+  const fs::path rgbd = fs::path(dir) / "tum_rgbd";
+  const std::vector<std::string> assoc = ListRows(rgbd / "associations.txt");
+  ASSERT_EQ(assoc.size(), 2u);
+  EXPECT_EQ(ListRows(rgbd / "rgb.txt").size(), 2u);
+  EXPECT_EQ(ListRows(rgbd / "depth.txt").size(), 2u);
+  EXPECT_EQ(ListRows(rgbd / "groundtruth.txt").size(), 2u);
+  std::istringstream row(assoc[1]);
+  std::string t_rgb, rgb, t_depth, depth;
+  row >> t_rgb >> rgb >> t_depth >> depth;
+  EXPECT_EQ(t_rgb, t_depth);
+  const cv::Mat grey = cv::imread((rgbd / rgb).string(), cv::IMREAD_UNCHANGED);
+  const cv::Mat d16 = cv::imread((rgbd / depth).string(), cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(grey.type(), CV_8UC1) << rgb;
+  ASSERT_EQ(d16.type(), CV_16UC1) << depth << ": 16-bit depth";
+  // The same frame's exact depth EXR (named by its integer nanoseconds).
+  std::string ns_name = t_rgb;
+  ns_name.erase(ns_name.find('.'), 1);
+  const cv::Mat exact = sim::ReadDepthExr(dir + "/depth/" + std::to_string(std::stoll(ns_name)) + ".exr");
+  ASSERT_EQ(exact.size(), d16.size());
+  int compared = 0;
+  for (int v = 0; v < exact.rows; ++v) {
+    for (int u = 0; u < exact.cols; ++u) {
+      const float z = exact.at<float>(v, u);
+      const uint16_t raw = d16.at<uint16_t>(v, u);
+      if (z <= 0.0f || z > 13.0f) continue;
+      EXPECT_NEAR(raw / sim::kTumDepthPerMetre, z, 0.5 / sim::kTumDepthPerMetre) << "(" << u << ", " << v << ")";
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, exact.rows * exact.cols / 4) << "the ground within 13 m (the rest is sky)";
+  EXPECT_TRUE(fs::exists(rgbd / "orbslam2_rgbd.yaml"));
+  fs::remove_all(dir);
+}
+
+TEST(SimulateDataset, TumRgbdWithSgmDepthIsCloseToTheExactDepth) {
+  const Scenario s = RgbdScenario();
+  const std::string dir = TempDir("rgbd_sgm");
+  SimulateOptions options;
+  options.compute_overlap = false;
+  options.max_frames = 1;
+  options.rgbd_depth = "sgm";
+  ASSERT_EQ(SimulateToDataset(s, dir, options).frames, 1);
+  const std::vector<std::string> assoc = ListRows(fs::path(dir) / "tum_rgbd/associations.txt");
+  ASSERT_EQ(assoc.size(), 1u);
+  std::istringstream row(assoc[0]);
+  std::string t, rgb, t_depth, depth;
+  row >> t >> rgb >> t_depth >> depth;
+  const cv::Mat d16 = cv::imread(dir + "/tum_rgbd/" + depth, cv::IMREAD_UNCHANGED);
+  const cv::Mat exact = sim::ReadDepthExr(dir + "/depth/" + std::to_string(s.start_epoch_ns) + ".exr");
+  ASSERT_EQ(d16.type(), CV_16UC1);
+  int near = 0, valid = 0, equal = 0;
+  std::vector<double> relative_error;
+  for (int v = 0; v < exact.rows; ++v) {
+    for (int u = 0; u < exact.cols; ++u) {
+      const float z = exact.at<float>(v, u);
+      if (z <= 0.0f || z > 4.0f) continue;
+      ++near;
+      const double sgm = d16.at<uint16_t>(v, u) / sim::kTumDepthPerMetre;
+      if (sgm <= 0.0) continue;
+      ++valid;
+      relative_error.push_back(std::abs(sgm - z) / z);
+      equal += std::abs(sgm - z) < 0.5 / sim::kTumDepthPerMetre ? 1 : 0;
+    }
+  }
+  ASSERT_GT(near, 1000);
+  ASSERT_FALSE(relative_error.empty());
+  std::nth_element(relative_error.begin(), relative_error.begin() + relative_error.size() / 2, relative_error.end());
+  const double median = relative_error[relative_error.size() / 2];
+  std::printf("[ measured ] SGM depth within 4 m (160x120 px): %d of %d valid, median relative error %.4f, "
+              "%d equal to the exact depth\n", valid, near, median, equal);
+  EXPECT_GT(valid, near * 4 / 10) << "SGM matches much of the near ground";
+  EXPECT_LT(median, 0.05) << "and is close to the truth there";
+  EXPECT_LT(equal, valid / 2) << "it is stereo depth, not the renderer's";
+  fs::remove_all(dir);
+}
+
+TEST(SimulateDataset, TumRgbdOfADistortedRigIsRefusedWithTheReason) {
+  Scenario s = RgbdScenario();
+  s.rig.k1 = -0.05;
+  SimulateOptions options;
+  options.compute_overlap = false;
+  options.max_frames = 1;
+  options.rgbd_depth = "exact";
+  try {
+    SimulateToDataset(s, TempDir("rgbd_distorted"), options);
+    FAIL() << "a distorted rig has no TUM RGB-D description";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("distortion"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

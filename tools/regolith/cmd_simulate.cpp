@@ -21,6 +21,7 @@ struct SimulateArgs {
   bool no_kitti = false;
   bool no_depth = false;
   bool no_overlap = false;
+  std::string rgbd_depth;
 };
 
 void PrintSummary(const scenarios::Scenario& s, const std::string& out,
@@ -55,6 +56,9 @@ const CommandRegistrar kSimulate{
       sub.add_flag("--no-kitti", args->no_kitti, "Skip the KITTI layout");
       sub.add_flag("--no-depth", args->no_depth, "Skip the depth EXR files");
       sub.add_flag("--no-overlap", args->no_overlap, "Skip frame_overlap.csv");
+      sub.add_option("--rgbd-depth", args->rgbd_depth,
+                     "Also write tum_rgbd/ (TUM RGB-D layout) with this depth: exact (renderer) or sgm (stereo)")
+          ->check(CLI::IsMember({"exact", "sgm"}));
       return [args] {
         const scenarios::Scenario s =
             scenarios::LoadScenario(args->scenario, {args->quick});
@@ -64,6 +68,7 @@ const CommandRegistrar kSimulate{
         options.write_kitti = !args->no_kitti;
         options.write_depth = !args->no_depth;
         options.compute_overlap = !args->no_overlap;
+        options.rgbd_depth = args->rgbd_depth;
         std::unique_ptr<Progress> progress;
         const scenarios::SimulateResult result = scenarios::SimulateToDataset(
             s, args->out, options, [&](int done, int total) {
