@@ -15,4 +15,5 @@ endif()
 # `regolith run` on the quick form of every paper scenario, one CTest test per scenario (they
 # run in parallel under ctest -j2).
 add_subdirectory(run_quick)
+add_subdirectory(run_equality)
 add_subdirectory(sweep)

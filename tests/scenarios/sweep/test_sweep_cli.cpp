@@ -14,25 +14,15 @@
 #include <string>
 #include <vector>
 
+#include "tests/scenarios/cli_shell.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string output;
-};
-
-Result Shell(const std::string& command) {
-  Result r;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe)) r.output += buffer.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using Result = regolith::testing::ShellResult;
+using regolith::testing::ReadFile;
+using regolith::testing::Shell;
 
 std::string Cli() { return REGOLITH_CLI; }
 std::string Data(const std::string& name) { return std::string(REGOLITH_SOURCE_DIR) + "/tests/scenarios/data/" + name; }
@@ -41,11 +31,6 @@ fs::path Fresh(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("regolith_sweep_cli_" + name + "_" + std::to_string(getpid()));
   fs::remove_all(dir);
   return dir;
-}
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
 /// sweep.csv as rows of column name -> value.

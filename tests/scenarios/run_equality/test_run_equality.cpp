@@ -1,0 +1,126 @@
+// Issue 9: `regolith run` renders, computes depth and builds submaps once and gives every
+// strategy's back end the same submaps. Its per-strategy outputs must equal separate
+// `regolith slam` runs on the dataset it saved (--save-dataset); both times are printed
+// (measured, never asserted).
+// The strategies compared are none and kf. The 3D matcher is not repeatable between processes
+// yet (issue 7): in one of two runs of this test with 3d and both, the 3D loop poses of the run
+// and of `regolith slam` differed by 1.5e-5 m, in the other they were bit-equal, and a borderline
+// 3D decision could flip, which would make this test flaky rather than wrong.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/scenarios/cli_shell.h"
+
+namespace regolith::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+double SecondsOf(const std::string& command, ShellResult* result) {
+  const auto t0 = std::chrono::steady_clock::now();
+  *result = Shell(command);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// The cells of a CSV (quoted cells keep their commas) or whitespace-separated (TUM) line.
+std::vector<std::string> Split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    if ((c == ',' || c == ' ') && !quoted) {
+      cells.push_back(cell);
+      cell.clear();
+    } else {
+      cell += c;
+    }
+  }
+  cells.push_back(cell);
+  return cells;
+}
+
+/// Tolerance of "equal" numbers: the runs differ only by rounding (gravity-aligned submap
+/// quaternions pick up 1e-17 differences; measured 2.1e-17 for none, 0 for kf).
+constexpr double kAbsTol = 1e-9, kRelTol = 0.0;
+
+/// Both files have the same rows and cells: text cells (decisions, reasons, names) equal, numbers
+/// within kAbsTol + kRelTol·|value|. Returns the largest absolute difference of a number.
+double ExpectSameTable(const fs::path& a, const fs::path& b) {
+  std::istringstream in_a(ReadFile(a)), in_b(ReadFile(b));
+  std::string la, lb;
+  int rows = 0;
+  double max_diff = 0.0;
+  while (std::getline(in_a, la)) {
+    if (!std::getline(in_b, lb)) {
+      ADD_FAILURE() << b << " has fewer rows than " << a;
+      return max_diff;
+    }
+    const auto ca = Split(la), cb = Split(lb);
+    if (ca.size() != cb.size()) {
+      ADD_FAILURE() << la << "\n" << lb;
+      return max_diff;
+    }
+    for (size_t i = 0; i < ca.size(); ++i) {
+      char* end_a = nullptr;
+      char* end_b = nullptr;
+      const double va = std::strtod(ca[i].c_str(), &end_a), vb = std::strtod(cb[i].c_str(), &end_b);
+      if (!ca[i].empty() && *end_a == '\0' && !cb[i].empty() && *end_b == '\0') {
+        EXPECT_LE(std::abs(va - vb), kAbsTol + kRelTol * std::abs(va)) << a.filename() << " row " << rows << " cell " << i;
+        max_diff = std::max(max_diff, std::abs(va - vb));
+      } else {
+        EXPECT_EQ(ca[i], cb[i]) << a.filename() << " row " << rows << " cell " << i;
+      }
+    }
+    ++rows;
+  }
+  EXPECT_FALSE(std::getline(in_b, lb)) << b << " has more rows than " << a;
+  EXPECT_GT(rows, 1) << a;
+  return max_diff;
+}
+
+TEST(RunEquality, QuickLabRunEqualsSeparateSlamRunsOnTheSavedDataset) {
+  const fs::path out = fs::temp_directory_path() / ("regolith_run_equality_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string cli = REGOLITH_CLI;
+  ShellResult r;
+  const double run_s = SecondsOf("timeout 1200 " + cli + " run " + std::string(REGOLITH_SOURCE_DIR) +
+                                     "/scenarios/lab.yaml --quick --strategies none,kf --save-dataset --out " + (out / "run").string(),
+                                 &r);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  double slam_s = 0.0;
+  int accepted = 0;
+  for (const std::string strategy : {"none", "kf"}) {
+    SCOPED_TRACE(strategy);
+    const fs::path slam = out / ("slam_" + strategy);
+    slam_s += SecondsOf("timeout 1200 " + cli + " slam " + (out / "run/dataset").string() + " --matching " + strategy +
+                            " --out " + slam.string(),
+                        &r);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const fs::path ran = out / "run" / strategy;
+    double max_diff = 0.0;
+    for (const char* file : {"trajectory.tum", "submaps.csv", "constraints.csv"}) {
+      max_diff = std::max(max_diff, ExpectSameTable(slam / file, ran / file));
+    }
+    std::printf("[ measured ] %s: largest difference of a number between run and slam: %.3g\n", strategy.c_str(),
+                max_diff);
+    std::istringstream rows(ReadFile(slam / "constraints.csv"));
+    for (std::string line; std::getline(rows, line);) accepted += Split(line).size() > 4 && Split(line)[4] == "1";
+  }
+  EXPECT_GT(accepted, 0) << "loops were closed, so the matchers' results are compared too";
+  std::printf("[ measured ] quick lab: regolith run (none + kf, one front end, rendering included) %.1f s; "
+              "2 separate regolith slam runs on the saved images %.1f s\n", run_s, slam_s);
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace regolith::testing
