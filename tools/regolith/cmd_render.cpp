@@ -26,6 +26,7 @@ struct RenderArgs {
   int spp = 1;
   std::string shadows = "map";
   bool flat_shading = false;
+  bool ideal_optics = false;
   std::string out;
 };
 
@@ -47,6 +48,10 @@ int Run(const RenderArgs& a) {
   config.samples_per_pixel = a.spp;
   config.seed = a.seed;
   config.smooth_shading = !a.flat_shading;
+  if (a.ideal_optics) {  // the sensor before issue 14: no lens PSF, no vignetting
+    config.sensor.mtf50_cycles_px = 0.0;
+    config.sensor.vignetting = 0.0;
+  }
   config.shadows = a.shadows == "map" ? sim::ShadowMode::kSunMap : sim::ShadowMode::kRays;
   if (!config.IsValid(&why)) throw std::invalid_argument(why);
   terrain::TerrainConfig tc = terrain::MakePresetConfig(terrain::ParsePreset(a.preset), a.seed, a.size_m);
@@ -92,6 +97,7 @@ const regolith::tools::CommandRegistrar kRender{
       sub.add_option("--shadows", a->shadows, "map (sun-visibility map) | rays (a shadow ray per sample)")
           ->capture_default_str();
       sub.add_flag("--flat-shading", a->flat_shading, "facet normals, no micro-relief, full albedo detail (the look before issue 12)");
+      sub.add_flag("--ideal-optics", a->ideal_optics, "no lens PSF, no vignetting (the sensor before issue 14)");
       sub.add_option("--out", a->out, "output folder")->required();
       return [a] { return Run(*a); };
     }};
