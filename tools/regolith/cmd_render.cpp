@@ -6,6 +6,7 @@
 #include <string>
 
 #include "sim/render/renderer.h"
+#include "slam/common/config_bound.h"
 #include "terrain/terrain.h"
 #include "tools/regolith/command.h"
 #include "tools/regolith/render_io.h"
@@ -36,7 +37,7 @@ int Run(const RenderArgs& a) {
   lighting.sun_elevation_rad = a.sun_elevation_deg * kDeg;
   lighting.sun_angular_radius_rad = a.sun_radius_deg * kDeg;
   if (!(a.sun_elevation_deg > 0.0)) {
-    throw std::invalid_argument("--sun-elevation " + std::to_string(a.sun_elevation_deg) +
+    throw std::invalid_argument("--sun-elevation " + regolith::slam::config::ShortestText(a.sun_elevation_deg) +
                                 ": the sun is below the horizon (must be in (0, 90] deg)");
   }
   std::string why;
