@@ -1,11 +1,11 @@
 // Section parsers: YAML (degrees, friendly names) -> config structs (SI, radians).
 #include "scenarios/scenario_sections.h"
 
-#include "scenarios/config_yaml.h"
-
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "scenarios/config_yaml.h"
 
 namespace regolith::scenarios::detail {
 namespace {
