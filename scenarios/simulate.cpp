@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "scenarios/adapter.h"
 #include "scenarios/scenario_yaml.h"
 #include "sim/export/depth_exr.h"
 #include "sim/export/euroc_writer.h"
@@ -20,7 +21,6 @@
 #include "sim/motion/trajectory.h"
 #include "sim/render/exposure.h"
 #include "sim/render/renderer.h"
-#include "scenarios/adapter.h"
 #include "slam/common/stopwatch.h"
 #include "slam/frontend/stereo_depth.h"
 #include "terrain/terrain.h"
@@ -119,7 +119,7 @@ struct FrameSinks {
   sim::FrameOverlap* overlap;
   sim::TumRgbdWriter* rgbd;              ///< with exact depth, or SGM depth when rgbd_sgm
   bool rgbd_sgm = false;
-  slam::StereoCalibration calib;         ///< for SGM depth (the rig is undistorted then)
+  slam::StereoCalibration calib;         ///< for SGM depth only (the rig is undistorted then)
   slam::StereoDepthConfig depth_config;  ///< for SGM depth
 };
 
@@ -231,8 +231,9 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   sim::FrameOverlap overlap(s.rig.Camera(), options.overlap);
   FrameSinks sinks{&euroc, kitti.get(), options.write_depth ? depth_dir : "",
                    options.compute_overlap ? &overlap : nullptr, rgbd.get(), options.rgbd_depth == "sgm",
-                   ToCalibration(s.rig), slam::StereoDepthConfig{}};
-  if (sinks.rgbd_sgm) {
+                   slam::StereoCalibration{}, slam::StereoDepthConfig{}};
+  if (sinks.rgbd_sgm) {  // the rectifier's maps are built only when SGM depth is asked for
+    sinks.calib = ToCalibration(s.rig);
     if (const std::string why = slam::ConfigFitsCalibration(sinks.depth_config, sinks.calib); !why.empty()) {
       throw std::invalid_argument("--rgbd-depth sgm: " + why);
     }

@@ -2,11 +2,11 @@
 
 #include <OpenEXR/ImfChannelList.h>
 #include <OpenEXR/ImfDoubleAttribute.h>
-#include <OpenEXR/ImfStringAttribute.h>
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStringAttribute.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -22,7 +22,6 @@ namespace {
 constexpr const char* kGridLayout =
     "pixel (col, row) is the grid point x = x0_m + col * spacing_m, y = y0_m - row * spacing_m "
     "(row 0 = north, columns west to east; world x east, y north, z up)";
-
 
 void Append(const Mesh& part, const Eigen::Affine3f& T_world_part, Mesh* out) {
   const int base = static_cast<int>(out->vertices.size());

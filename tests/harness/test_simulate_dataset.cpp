@@ -99,6 +99,22 @@ std::vector<std::string> ListRows(const fs::path& file) {
   return rows;
 }
 
+/// One row of tum_rgbd/associations.txt: "t rgb/<t>.png t depth/<t>.png".
+struct Association {
+  std::string t_rgb, rgb, t_depth, depth;
+};
+
+std::vector<Association> Associations(const std::string& dataset_dir) {
+  std::vector<Association> rows;
+  for (const std::string& line : ListRows(fs::path(dataset_dir) / "tum_rgbd/associations.txt")) {
+    std::istringstream row(line);
+    Association a;
+    row >> a.t_rgb >> a.rgb >> a.t_depth >> a.depth;
+    rows.push_back(a);
+  }
+  return rows;
+}
+
 /// The scenario for RGB-D exports: an image wide enough for SGM's 64 disparities.
 Scenario RgbdScenario() {
   Scenario s = ParseScenarioText(kTiny, "tiny.yaml");
@@ -117,14 +133,12 @@ TEST(SimulateDataset, TumRgbdWithExactDepthReadsBackThroughOpenCvAsMetres) {
   options.rgbd_depth = "exact";
   ASSERT_EQ(SimulateToDataset(s, dir, options).frames, 2);
   const fs::path rgbd = fs::path(dir) / "tum_rgbd";
-  const std::vector<std::string> assoc = ListRows(rgbd / "associations.txt");
+  const std::vector<Association> assoc = Associations(dir);
   ASSERT_EQ(assoc.size(), 2u);
   EXPECT_EQ(ListRows(rgbd / "rgb.txt").size(), 2u);
   EXPECT_EQ(ListRows(rgbd / "depth.txt").size(), 2u);
   EXPECT_EQ(ListRows(rgbd / "groundtruth.txt").size(), 2u);
-  std::istringstream row(assoc[1]);
-  std::string t_rgb, rgb, t_depth, depth;
-  row >> t_rgb >> rgb >> t_depth >> depth;
+  const auto& [t_rgb, rgb, t_depth, depth] = assoc[1];
   EXPECT_EQ(t_rgb, t_depth);
   const cv::Mat grey = cv::imread((rgbd / rgb).string(), cv::IMREAD_UNCHANGED);
   const cv::Mat d16 = cv::imread((rgbd / depth).string(), cv::IMREAD_UNCHANGED);
@@ -158,12 +172,9 @@ TEST(SimulateDataset, TumRgbdWithSgmDepthIsCloseToTheExactDepth) {
   options.max_frames = 1;
   options.rgbd_depth = "sgm";
   ASSERT_EQ(SimulateToDataset(s, dir, options).frames, 1);
-  const std::vector<std::string> assoc = ListRows(fs::path(dir) / "tum_rgbd/associations.txt");
+  const std::vector<Association> assoc = Associations(dir);
   ASSERT_EQ(assoc.size(), 1u);
-  std::istringstream row(assoc[0]);
-  std::string t, rgb, t_depth, depth;
-  row >> t >> rgb >> t_depth >> depth;
-  const cv::Mat d16 = cv::imread(dir + "/tum_rgbd/" + depth, cv::IMREAD_UNCHANGED);
+  const cv::Mat d16 = cv::imread(dir + "/tum_rgbd/" + assoc[0].depth, cv::IMREAD_UNCHANGED);
   const cv::Mat exact = sim::ReadDepthExr(dir + "/depth/" + std::to_string(s.start_epoch_ns) + ".exr");
   ASSERT_EQ(d16.type(), CV_16UC1);
   int near = 0, valid = 0, equal = 0;
