@@ -8,6 +8,7 @@
 #include "scenarios/yaml_reader.h"
 #include "slam/backend/g2o_export.h"
 #include "slam/frontend/simulated_odometry.h"
+#include "slam/frontend/vio/vio_odometry.h"
 #include "slam/loop/matchkf/keyframe_bow_cache.h"
 
 namespace regolith::scenarios {
@@ -97,8 +98,11 @@ void ApplyDatasetScenario(const std::string& dataset_dir, SlamSettings* settings
 
 std::unique_ptr<slam::Odometry> MakeOdometry(const SlamSettings& settings, const slam::io::EurocDataset& dataset) {
   if (settings.odometry == "vio") {
-    throw std::invalid_argument("odometry 'vio' is not implemented yet (the stereo VIO is a separate issue); "
-                                "use --odometry simulated");
+    auto vio = std::make_unique<slam::VioOdometry>(settings.vio, dataset.calibration());
+    // With ground truth, the first pose gives the start position and heading (as the rover
+    // knows them); roll and pitch always come from gravity.
+    if (dataset.has_ground_truth()) vio->SetInitialPose(dataset.ground_truth().front().T_world_body);
+    return vio;
   }
   if (!dataset.has_ground_truth()) {
     throw std::invalid_argument("odometry 'simulated' needs ground truth, but the dataset has no "

@@ -9,6 +9,7 @@
 #include "sim/render/renderer.h"
 #include "slam/common/stopwatch.h"
 #include "slam/frontend/simulated_odometry.h"
+#include "slam/frontend/vio/vio_odometry.h"
 #include "slam/pipeline/matcher_factory.h"
 #include "terrain/terrain.h"
 
@@ -38,12 +39,14 @@ std::vector<StrategyRun> MakeBackEnds(const SlamSettings& settings,
   return runs;
 }
 
-std::unique_ptr<slam::Odometry> MakeScenarioOdometry(const SlamSettings& settings, const sim::Trajectory& trajectory,
+std::unique_ptr<slam::Odometry> MakeScenarioOdometry(const SlamSettings& settings, const slam::StereoCalibration& calib,
+                                                     const sim::Trajectory& trajectory,
                                                      const std::vector<sim::ImuMeasurement>& imu, int64_t epoch_ns) {
-  if (settings.odometry != "simulated") {
-    throw std::invalid_argument("odometry '" + settings.odometry +
-                                "' is not available in regolith run yet (the stereo VIO is a separate issue); "
-                                "use --odometry simulated");
+  if (settings.odometry == "vio") {
+    // The rover knows where it starts (position and heading); roll and pitch come from gravity.
+    auto vio = std::make_unique<slam::VioOdometry>(settings.vio, calib);
+    vio->SetInitialPose(trajectory.At(0).T_world_body);
+    return vio;
   }
   auto odometry = std::make_unique<slam::SimulatedOdometry>(settings.simulated_odometry);
   // The ground truth a saved dataset carries: the exact state at every IMU sample.
@@ -81,7 +84,7 @@ ScenarioRunResult RunScenario(const Scenario& s, const SlamSettings& settings,
   run.timings.simulate_s += SecondsSince(t0);
 
   slam::FrontEnd front_end(settings.pipeline, rectifier.calibration(),
-                           MakeScenarioOdometry(settings, trajectory, imu, s.start_epoch_ns));
+                           MakeScenarioOdometry(settings, rectifier.calibration(), trajectory, imu, s.start_epoch_ns));
   run.odometry_name = front_end.odometry().Name();
   slam::MatcherCaches caches;
   run.strategies = MakeBackEnds(settings, strategies, &caches);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "slam/frontend/simulated_odometry.h"
+#include "slam/frontend/vio/vio_config.h"
 #include "slam/pipeline/pipeline_config.h"
 
 namespace regolith::scenarios {
@@ -15,12 +16,14 @@ namespace regolith::scenarios {
 struct SlamSettings {
   std::string odometry = "simulated";             ///< "simulated" | "vio"
   slam::SimulatedOdometryConfig simulated_odometry;  ///< drift model of SimulatedOdometry
+  slam::VioConfig vio;                            ///< the stereo VIO (odometry: vio)
   slam::PipelineConfig pipeline;                  ///< every stage of slam::Pipeline
   /// The pipeline's fields sit at the root of `slam:` (slam.submap.max_path_m).
   template <class V>
   void VisitFields(V& v) {
     v.Choice("odometry", odometry, {"simulated", "vio"}, "odometry source: SimulatedOdometry (ground truth + drift) or the stereo VIO");
     v.Sub("simulated_odometry", simulated_odometry);
+    v.Sub("vio", vio);
     pipeline.VisitFields(v);
   }
   bool IsValid(std::string* why) const;  ///< = config::Validate + the pipeline's cross-field checks

@@ -21,6 +21,10 @@ struct OdometryEstimate {
   /// se3.h) [rad², rad·m, m²]; grows with the distance travelled.
   Matrix6d cov = Matrix6d::Zero();
   Eigen::Vector3d gravity_body = -Eigen::Vector3d::UnitZ();  ///< unit gravity direction, body frame
+  /// The first estimate after a tracking loss: the motion from the previous estimate was
+  /// dead-reckoned across the loss (MotionSince carries its inflated covariance), so the
+  /// submap builder starts a new submap here.
+  bool reinitialized = false;
   UncertainPose Pose() const { return {T_odom_body, cov}; }
 };
 

@@ -111,7 +111,8 @@ SubmapFrameResult SubmapBuilder::AddFrame(const DepthFrame& depth, const Odometr
   double step_m = 0.0;
   if (current_) {
     step_m = (odom.T_odom_body.translation() - last_.T_odom_body.translation()).norm();
-    const std::string trigger = CloseTrigger(step_m, cov_rel);
+    // After a tracking loss the motion since the origin was dead-reckoned: a new submap starts.
+    const std::string trigger = odom.reinitialized ? "tracking_lost" : CloseTrigger(step_m, cov_rel);
     if (!trigger.empty()) result.finished = Close(trigger);
   }
   if (!current_) {

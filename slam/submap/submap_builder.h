@@ -2,7 +2,7 @@
 // SubmapBuilder (DESIGN.md §4 slam/submap): aggregates each frame's cloud in the current
 // submap's frame through T_submap_body·T_body_cam, starts a new submap when the path length
 // exceeds max_path_m (7 m in the paper) or the pose uncertainty relative to the submap origin
-// exceeds a bound, and adds a keyframe when translation or rotation since the last keyframe
+// exceeds a bound, or after a tracking loss (OdometryEstimate::reinitialized), and adds a keyframe when translation or rotation since the last keyframe
 // exceed their thresholds (and at every submap origin).
 #include <memory>
 

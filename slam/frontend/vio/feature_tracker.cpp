@@ -1,0 +1,158 @@
+#include "slam/frontend/vio/feature_tracker.h"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+namespace regolith::slam::vio {
+namespace {
+
+const cv::TermCriteria kKltStop(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
+
+std::vector<cv::Mat> Pyramid(const cv::Mat& image, const FeatureTrackerConfig& c) {
+  std::vector<cv::Mat> pyramid;
+  cv::buildOpticalFlowPyramid(image, pyramid, cv::Size(c.klt_window_px, c.klt_window_px), c.klt_levels);
+  return pyramid;
+}
+
+bool Inside(const cv::Point2f& p, const cv::Size& size) {
+  return p.x >= 0 && p.y >= 0 && p.x <= size.width - 1 && p.y <= size.height - 1;
+}
+
+// KLT from `from` to `to` with a forward–backward check; ok[i] says which points survived.
+std::vector<uchar> TrackChecked(const std::vector<cv::Mat>& from, const std::vector<cv::Mat>& to,
+                                const std::vector<cv::Point2f>& p0, std::vector<cv::Point2f>* p1, int flags,
+                                const FeatureTrackerConfig& c) {
+  std::vector<uchar> ok(p0.size(), 0), back_ok;
+  if (p0.empty()) return ok;
+  std::vector<float> err;
+  const cv::Size win(c.klt_window_px, c.klt_window_px);
+  cv::calcOpticalFlowPyrLK(from, to, p0, *p1, ok, err, win, c.klt_levels, kKltStop, flags);
+  std::vector<cv::Point2f> back = p0;
+  cv::calcOpticalFlowPyrLK(to, from, *p1, back, back_ok, err, win, c.klt_levels, kKltStop,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  const cv::Size size = from[0].size();
+  for (size_t i = 0; i < p0.size(); ++i) {
+    const cv::Point2f d = back[i] - p0[i];
+    ok[i] = ok[i] && back_ok[i] && Inside((*p1)[i], size) && d.dot(d) <= c.max_fb_error_px * c.max_fb_error_px;
+  }
+  return ok;
+}
+
+}  // namespace
+
+FeatureTracker::FeatureTracker(const FeatureTrackerConfig& config) : config_(config) {}
+
+void FeatureTracker::Reset() {
+  tracks_.clear();
+  previous_pyramid_.clear();
+  tracked_ = 0;
+}
+
+const std::vector<Track>& FeatureTracker::Process(const cv::Mat& left, const cv::Mat& right, const cv::Matx33d* H_cur_prev) {
+  std::vector<cv::Mat> pyramid = Pyramid(left, config_);
+  if (previous_pyramid_.empty()) tracks_.clear();
+  else TrackFromPrevious(pyramid, H_cur_prev);
+  tracked_ = static_cast<int>(tracks_.size());
+  Detect(left);
+  MatchRight(pyramid, right);
+  previous_pyramid_ = std::move(pyramid);
+  return tracks_;
+}
+
+void FeatureTracker::TrackFromPrevious(const std::vector<cv::Mat>& pyramid, const cv::Matx33d* H_cur_prev) {
+  std::vector<cv::Point2f> p0, p1;
+  for (const Track& t : tracks_) {
+    p0.push_back(t.left);
+    cv::Point2f guess = t.left;
+    if (H_cur_prev) {
+      const cv::Vec3d h = (*H_cur_prev) * cv::Vec3d(t.left.x, t.left.y, 1.0);
+      if (h[2] > 1e-6) guess = cv::Point2f(static_cast<float>(h[0] / h[2]), static_cast<float>(h[1] / h[2]));
+    }
+    p1.push_back(guess);
+  }
+  const std::vector<uchar> ok = TrackChecked(previous_pyramid_, pyramid, p0, &p1, cv::OPTFLOW_USE_INITIAL_FLOW, config_);
+  std::vector<Track> kept;
+  std::vector<cv::Point2f> previous;
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    if (!ok[i]) continue;
+    Track t = tracks_[i];
+    t.left = p1[i];
+    t.has_right = false;
+    ++t.age;
+    kept.push_back(t);
+    previous.push_back(p0[i]);
+  }
+  tracks_ = std::move(kept);
+  RejectWithRansac(previous);
+}
+
+void FeatureTracker::RejectWithRansac(const std::vector<cv::Point2f>& previous) {
+  if (tracks_.size() < 8) return;
+  std::vector<cv::Point2f> current;
+  double motion2 = 0.0;
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    current.push_back(tracks_[i].left);
+    const cv::Point2f d = tracks_[i].left - previous[i];
+    motion2 = std::max<double>(motion2, d.dot(d));
+  }
+  // Without image motion the fundamental matrix is undetermined: nothing to reject.
+  if (motion2 < 4.0 * config_.ransac_threshold_px * config_.ransac_threshold_px) return;
+  std::vector<uchar> inlier;
+  cv::setRNGSeed(0);
+  const cv::Mat F = cv::findFundamentalMat(previous, current, cv::FM_RANSAC, config_.ransac_threshold_px, 0.99, 200, inlier);
+  if (F.empty() || inlier.size() != tracks_.size()) return;
+  std::vector<Track> kept;
+  for (size_t i = 0; i < tracks_.size(); ++i)
+    if (inlier[i]) kept.push_back(tracks_[i]);
+  tracks_ = std::move(kept);
+}
+
+void FeatureTracker::Detect(const cv::Mat& left) {
+  const int missing = config_.max_features - static_cast<int>(tracks_.size());
+  if (missing <= 0) return;
+  cv::Mat mask(left.size(), CV_8UC1, cv::Scalar(255));
+  for (const Track& t : tracks_) cv::circle(mask, t.left, static_cast<int>(config_.min_distance_px), cv::Scalar(0), -1);
+  const int cells = config_.grid_cols * config_.grid_rows;
+  const int per_cell = std::max(1, (config_.max_features + cells - 1) / cells);
+  const int cw = left.cols / config_.grid_cols, ch = left.rows / config_.grid_rows;
+  std::vector<int> in_cell(cells, 0);
+  for (const Track& t : tracks_) {
+    const int cx = std::min(config_.grid_cols - 1, static_cast<int>(t.left.x) / std::max(1, cw));
+    const int cy = std::min(config_.grid_rows - 1, static_cast<int>(t.left.y) / std::max(1, ch));
+    ++in_cell[cy * config_.grid_cols + cx];
+  }
+  for (int gy = 0; gy < config_.grid_rows; ++gy) {
+    for (int gx = 0; gx < config_.grid_cols; ++gx) {
+      const int want = per_cell - in_cell[gy * config_.grid_cols + gx];
+      if (want <= 0) continue;
+      const cv::Rect cell(gx * cw, gy * ch, gx == config_.grid_cols - 1 ? left.cols - gx * cw : cw,
+                          gy == config_.grid_rows - 1 ? left.rows - gy * ch : ch);
+      std::vector<cv::Point2f> corners;
+      cv::goodFeaturesToTrack(left(cell), corners, want, config_.quality_level, config_.min_distance_px, mask(cell));
+      for (const auto& c : corners) {
+        Track t;
+        t.id = next_id_++;
+        t.left = c + cv::Point2f(static_cast<float>(cell.x), static_cast<float>(cell.y));
+        tracks_.push_back(t);
+      }
+    }
+  }
+}
+
+void FeatureTracker::MatchRight(const std::vector<cv::Mat>& left_pyramid, const cv::Mat& right) {
+  if (tracks_.empty()) return;
+  const std::vector<cv::Mat> right_pyramid = Pyramid(right, config_);
+  std::vector<cv::Point2f> p0, p1;
+  for (const Track& t : tracks_) p0.push_back(t.left);
+  p1 = p0;
+  const std::vector<uchar> ok = TrackChecked(left_pyramid, right_pyramid, p0, &p1, cv::OPTFLOW_USE_INITIAL_FLOW, config_);
+  for (size_t i = 0; i < tracks_.size(); ++i) {
+    const double disparity = p0[i].x - p1[i].x;
+    tracks_[i].has_right = ok[i] && std::abs(p1[i].y - p0[i].y) <= config_.max_stereo_dy_px &&
+                           disparity >= config_.min_disparity_px;
+    tracks_[i].right = p1[i];
+  }
+}
+
+}  // namespace regolith::slam::vio
