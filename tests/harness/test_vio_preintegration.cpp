@@ -9,6 +9,7 @@
 #include "sim/motion/imu.h"
 #include "slam/common/se3.h"
 #include "slam/frontend/vio/imu_preintegration.h"
+#include "slam/frontend/vio/imu_residual.h"
 #include "tests/sim/motion/motion_test_util.h"
 
 namespace regolith {
@@ -154,6 +155,49 @@ TEST(VioPreintegration, CovarianceMatchesTheScatterOfNoisyRuns) {
     EXPECT_GT(ratio, 0.7) << "diagonal " << i << ": scatter " << scatter(i, i) << " model " << exact.covariance()(i, i);
     EXPECT_LT(ratio, 1.4) << "diagonal " << i << ": scatter " << scatter(i, i) << " model " << exact.covariance()(i, i);
   }
+}
+
+}  // namespace
+}  // namespace regolith
+
+namespace regolith {
+namespace {
+
+// The IMU residual at the exact states of two keyframes is within its noise, and it sees a
+// 1 cm/s velocity error, a 0.1° attitude error and a gyro bias error.
+TEST(VioImuResidual, VanishesAtTheTrueStatesAndSeesWrongOnes) {
+  const Fixture f;
+  const int64_t t0 = 14'000'000'000, t1 = t0 + 200'000'000;
+  auto pre = std::make_shared<ImuPreintegration>(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), slam::ImuNoiseConfig{});
+  ASSERT_TRUE(pre->IntegrateSpan(f.samples, t0, t1));
+  const std::unique_ptr<ceres::CostFunction> cost(slam::vio::ImuResidual::Create(pre, 9.81));
+  const auto state = [&](int64_t t, double* pose, double* sb) {
+    const sim::BodyState s = f.trajectory.At(t);
+    slam::vio::SetPose(s.T_world_body, pose);
+    std::fill(sb, sb + 9, 0.0);
+    std::copy(s.v_world.data(), s.v_world.data() + 3, sb);
+  };
+  double pi[7], si[9], pj[7], sj[9];
+  state(t0, pi, si);
+  state(t1, pj, sj);
+  const auto norm = [&]() {
+    const double* blocks[4] = {pi, si, pj, sj};
+    double r[9];
+    EXPECT_TRUE(cost->Evaluate(blocks, r, nullptr));
+    return Eigen::Map<Eigen::Matrix<double, 9, 1>>(r).norm();
+  };
+  const double at_truth = norm();
+  EXPECT_LT(at_truth, 1.0);
+  sj[0] += 0.01;
+  EXPECT_GT(norm(), 10.0 * std::max(at_truth, 0.1)) << "a 1 cm/s velocity error";
+  sj[0] -= 0.01;
+  double q_wrong[7];
+  std::copy(pj, pj + 7, q_wrong);
+  slam::vio::SetPose(slam::Oplus(slam::vio::GetPose(pj), (slam::Vector6d() << 0, 0, 0.1 * M_PI / 180, 0, 0, 0).finished()), pj);
+  EXPECT_GT(norm(), 10.0 * std::max(at_truth, 0.1)) << "a 0.1° yaw error";
+  std::copy(q_wrong, q_wrong + 7, pj);
+  si[5] += 0.01;  // gyro bias z: 0.01 rad/s × 0.2 s = 0.11°
+  EXPECT_GT(norm(), 10.0 * std::max(at_truth, 0.1)) << "a 0.01 rad/s gyro bias error";
 }
 
 }  // namespace

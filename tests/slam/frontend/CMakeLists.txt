@@ -1,4 +1,4 @@
-regolith_test(test_slam_frontend LABEL unit DEPS regolith_slam_frontend)
+regolith_test(test_slam_frontend LABEL unit DEPS regolith_slam_frontend regolith_slam_vio)
 
 # Per-frame time of SGM depth + submap building at 688×512 (not a test; run by hand or `regolith bench`).
 if(REGOLITH_BUILD_BENCHMARKS)

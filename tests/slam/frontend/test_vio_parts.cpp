@@ -1,0 +1,235 @@
+// The parts of the stereo VIO that do not need the simulator: the pose manifold, the stereo
+// reprojection residual, the Schur-complement marginalisation against the exact marginal of a
+// linear-Gaussian problem, and the feature tracker on exact stereo views of a textured plane.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <ceres/autodiff_cost_function.h>
+
+#include "slam/common/se3.h"
+#include "slam/frontend/vio/feature_tracker.h"
+#include "slam/frontend/vio/linear_system.h"
+#include "slam/frontend/vio/marginalization_prior.h"
+#include "slam/frontend/vio/pose_manifold.h"
+#include "slam/frontend/vio/reprojection_residual.h"
+#include "tests/slam/frontend/synthetic_stereo.h"
+
+namespace regolith::slam::vio {
+namespace {
+
+Eigen::Isometry3d SomePose() {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = ExpSO3(Eigen::Vector3d(0.3, -0.2, 1.1));
+  T.translation() = Eigen::Vector3d(1.0, -2.0, 0.5);
+  return T;
+}
+
+TEST(VioPoseManifold, PlusIsTheRightPerturbationOfSe3AndMinusInvertsIt) {
+  const PoseManifold manifold;
+  double x[kPoseSize], y[kPoseSize], back[kPoseTangent];
+  SetPose(SomePose(), x);
+  Vector6d delta;
+  delta << 2e-4, -1e-4, 3e-4, 1e-4, 2e-4, -3e-4;
+  ASSERT_TRUE(manifold.Plus(x, delta.data(), y));
+  // First order: T·Exp(ξ) of se3.h (rotation first, body frame).
+  const Eigen::Isometry3d expected = Oplus(SomePose(), delta);
+  EXPECT_LT((GetPose(y).matrix() - expected.matrix()).norm(), 1e-7);
+  ASSERT_TRUE(manifold.Minus(y, x, back));
+  EXPECT_LT((Eigen::Map<Vector6d>(back) - delta).norm(), 1e-12);
+  // A large step, too: ⊟ undoes ⊞ exactly.
+  delta << 0.5, -0.4, 0.3, 1.0, -2.0, 0.7;
+  ASSERT_TRUE(manifold.Plus(x, delta.data(), y));
+  ASSERT_TRUE(manifold.Minus(y, x, back));
+  EXPECT_LT((Eigen::Map<Vector6d>(back) - delta).norm(), 1e-9);
+}
+
+TEST(VioReprojection, ResidualVanishesAtTheExactProjectionAndMeasuresPixels) {
+  StereoCamera cam;
+  cam.fx = 580;
+  cam.fy = 575;
+  cam.cx = 343.5;
+  cam.cy = 255.5;
+  cam.baseline_m = 0.09;
+  cam.T_body_cam.linear() = ExpSO3(Eigen::Vector3d(-1.2, 0.1, -1.5));
+  cam.T_body_cam.translation() = Eigen::Vector3d(0.2, 0.0, 0.9);
+  const Eigen::Isometry3d T_odom_body = SomePose();
+  const Eigen::Vector3d P_cam(0.4, -0.3, 2.5);
+  const Eigen::Vector3d P_odom = T_odom_body * cam.T_body_cam * P_cam;
+  StereoObservation obs;
+  obs.u_left = cam.fx * P_cam.x() / P_cam.z() + cam.cx;
+  obs.v_left = cam.fy * P_cam.y() / P_cam.z() + cam.cy;
+  obs.u_right = obs.u_left - cam.fx * cam.baseline_m / P_cam.z();  // disparity f·B/Z
+  obs.has_right = true;
+  double pose[kPoseSize];
+  SetPose(T_odom_body, pose);
+  const std::unique_ptr<ceres::CostFunction> cost(StereoReprojectionResidual::Create(cam, obs, 0.5));
+  const double* blocks[2] = {pose, P_odom.data()};
+  double r[3];
+  ASSERT_TRUE(cost->Evaluate(blocks, r, nullptr));
+  EXPECT_LT(Eigen::Map<Eigen::Vector3d>(r).norm(), 1e-9);
+  // One pixel off on the right image is 1/σ = 2 on the third residual only.
+  obs.u_right += 1.0;
+  const std::unique_ptr<ceres::CostFunction> shifted(StereoReprojectionResidual::Create(cam, obs, 0.5));
+  ASSERT_TRUE(shifted->Evaluate(blocks, r, nullptr));
+  EXPECT_NEAR(r[0], 0.0, 1e-9);
+  EXPECT_NEAR(r[1], 0.0, 1e-9);
+  EXPECT_NEAR(r[2], -2.0, 1e-9);
+  // Behind the camera: the evaluation fails, so Ceres rejects the step.
+  const Eigen::Vector3d behind = T_odom_body * cam.T_body_cam * Eigen::Vector3d(0.0, 0.0, -1.0);
+  const double* behind_blocks[2] = {pose, behind.data()};
+  EXPECT_FALSE(cost->Evaluate(behind_blocks, r, nullptr));
+}
+
+// r = W·(A·x_a + B·x_b − c), a linear factor on two 3-vectors.
+struct LinearPair {
+  Eigen::Matrix3d A, B, W;
+  Eigen::Vector3d c;
+  template <class T>
+  bool operator()(const T* a, const T* b, T* r) const {
+    const Eigen::Matrix<T, 3, 1> e = A.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 3, 1>>(a) +
+                                     B.cast<T>() * Eigen::Map<const Eigen::Matrix<T, 3, 1>>(b) - c.cast<T>();
+    Eigen::Map<Eigen::Matrix<T, 3, 1>> out(r);
+    out = W.cast<T>() * e;
+    return true;
+  }
+};
+
+ceres::CostFunction* Pair(uint64_t seed) {
+  srand(static_cast<unsigned>(seed));
+  auto* f = new LinearPair{Eigen::Matrix3d::Identity() + 0.3 * Eigen::Matrix3d::Random(),
+                           -Eigen::Matrix3d::Identity() + 0.3 * Eigen::Matrix3d::Random(),
+                           Eigen::Matrix3d::Identity() * (1.0 + 0.1 * static_cast<double>(seed % 5)) + 0.1 * Eigen::Matrix3d::Random(),
+                           Eigen::Vector3d::Random()};
+  return new ceres::AutoDiffCostFunction<LinearPair, 3, 3, 3>(f);
+}
+
+// r = W·(x − c), a prior on one 3-vector.
+struct LinearUnary {
+  Eigen::Matrix3d W;
+  Eigen::Vector3d c;
+  template <class T>
+  bool operator()(const T* x, T* r) const {
+    Eigen::Map<Eigen::Matrix<T, 3, 1>> out(r);
+    out = W.cast<T>() * (Eigen::Map<const Eigen::Matrix<T, 3, 1>>(x) - c.cast<T>());
+    return true;
+  }
+};
+
+TEST(VioMarginalization, SchurPriorGivesTheExactMarginalOfALinearGaussianProblem) {
+  // States x0, x1, x2 and a landmark l (3-vectors), a prior on x0, chain factors and l seen
+  // from all three. Marginalising x0 with l must leave exactly the information the full
+  // problem has on (x1, x2).
+  Eigen::Vector3d x0(0.1, 0.2, 0.3), x1(1.0, 0.1, -0.2), x2(2.0, -0.3, 0.1), l(1.5, 2.0, 0.5);
+  std::vector<std::unique_ptr<ceres::CostFunction>> owned;
+  owned.emplace_back(new ceres::AutoDiffCostFunction<LinearUnary, 3, 3>(
+      new LinearUnary{2.0 * Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.1, 0.2)}));
+  for (uint64_t k = 2; k <= 6; ++k) owned.emplace_back(Pair(k));
+  const std::vector<FactorRef> all = {
+      {owned[0].get(), nullptr, {x0.data()}},            {owned[1].get(), nullptr, {x0.data(), x1.data()}},
+      {owned[2].get(), nullptr, {x1.data(), x2.data()}}, {owned[3].get(), nullptr, {l.data(), x0.data()}},
+      {owned[4].get(), nullptr, {l.data(), x1.data()}},  {owned[5].get(), nullptr, {l.data(), x2.data()}}};
+  const std::vector<StateBlock> states = {{x0.data(), 3, nullptr}, {x1.data(), 3, nullptr}, {x2.data(), 3, nullptr}};
+  const ReducedSystem full = LinearizeAndEliminate(all, states, {l.data()});
+  const Eigen::MatrixXd cov_x12 = full.H.inverse().block(3, 3, 6, 6);
+
+  // Marginalise x0 with its factors and the landmark (all observations of l).
+  const std::vector<FactorRef> touching = {all[0], all[1], all[3], all[4], all[5]};
+  const ReducedSystem sys = LinearizeAndEliminate(touching, states, {l.data()});
+  Eigen::MatrixXd H_kept;
+  Eigen::VectorXd g_kept;
+  MarginalizeLeading(3, sys.H, sys.g, &H_kept, &g_kept);
+  const std::vector<StateBlock> kept = {states[1], states[2]};
+  MarginalizationPrior prior(kept, H_kept, g_kept);
+  // The prior as a factor, with the remaining x1–x2 factor: the information on (x1, x2).
+  const std::vector<FactorRef> after = {{&prior, nullptr, prior.BlockPointers()}, all[2]};
+  const ReducedSystem remaining = LinearizeAndEliminate(after, kept, {});
+  const Eigen::MatrixXd cov_after = remaining.H.inverse();
+  EXPECT_LT((cov_after - cov_x12).norm(), 1e-8 * cov_x12.norm()) << cov_after << "\nvs\n" << cov_x12;
+  // The prior's residual reproduces H* and g* at the linearisation point.
+  const ReducedSystem prior_only = LinearizeAndEliminate({{&prior, nullptr, prior.BlockPointers()}}, kept, {});
+  EXPECT_LT((prior_only.H - H_kept).norm(), 1e-8 * H_kept.norm());
+  EXPECT_LT((prior_only.g - g_kept).norm(), 1e-8 * std::max(1.0, g_kept.norm()));
+  // The Gauss–Newton step of the reduced problem equals that of the full one on (x1, x2).
+  const Eigen::VectorXd step_full = -full.H.ldlt().solve(full.g);
+  const Eigen::VectorXd step_after = -remaining.H.ldlt().solve(remaining.g);
+  EXPECT_LT((step_after - step_full.tail(6)).norm(), 1e-8 * std::max(1.0, step_full.norm()));
+}
+
+struct TrackerCase {
+  testing::TexturedPlane plane{Eigen::Vector3d(0, 0, 1), 2.0, 0.006, testing::MakeTexture(1024, 5)};
+  StereoCalibration calib = testing::MakeCalibration(0.5);
+};
+
+cv::Point2f Project(const StereoCalibration& c, const Eigen::Vector3d& P) {
+  return {static_cast<float>(c.fx() * P.x() / P.z() + c.cx()), static_cast<float>(c.fy() * P.y() / P.z() + c.cy())};
+}
+
+TEST(VioFeatureTracker, TracksFollowTheExactImageMotionAndStereoGivesTheExactDisparity) {
+  const TrackerCase tc;
+  Eigen::Isometry3d T1 = Eigen::Isometry3d::Identity();
+  T1.linear() = ExpSO3(Eigen::Vector3d(0.0, 2.0 * M_PI / 180.0, 0.0));
+  T1.translation() = Eigen::Vector3d(0.03, 0.01, 0.05);
+  cv::Mat depth0;
+  const StereoFrame f0 = testing::RenderStereo(tc.plane, Eigen::Isometry3d::Identity(), tc.calib, 1.0, 3, &depth0);
+  const StereoFrame f1 = testing::RenderStereo(tc.plane, T1, tc.calib, 1.0, 4);
+  FeatureTracker tracker(FeatureTrackerConfig{});
+  const std::vector<Track> first = tracker.Process(f0.left, f0.right);
+  ASSERT_GT(first.size(), 100u);
+  std::vector<double> disparity_err;
+  for (const Track& t : first) {
+    if (!t.has_right) continue;
+    const double z = depth0.at<float>(cvRound(t.left.y), cvRound(t.left.x));
+    disparity_err.push_back(std::abs((t.left.x - t.right.x) - tc.calib.fx() * tc.calib.baseline_m / z));
+  }
+  ASSERT_GT(disparity_err.size(), 0.8 * first.size());
+  std::sort(disparity_err.begin(), disparity_err.end());
+  EXPECT_LT(disparity_err[disparity_err.size() / 2], 0.2);
+  EXPECT_LT(disparity_err[disparity_err.size() * 9 / 10], 0.5);
+
+  std::map<int64_t, cv::Point2f> before;
+  for (const Track& t : first) before[t.id] = t.left;
+  const std::vector<Track> second = tracker.Process(f1.left, f1.right);
+  std::vector<double> err;
+  for (const Track& t : second) {
+    if (t.age == 0) continue;
+    ASSERT_TRUE(before.count(t.id)) << "a tracked feature changed its id";
+    const cv::Point2f p0 = before[t.id];
+    const double z = depth0.at<float>(cvRound(p0.y), cvRound(p0.x));
+    const Eigen::Vector3d P0((p0.x - tc.calib.cx()) * z / tc.calib.fx(), (p0.y - tc.calib.cy()) * z / tc.calib.fy(), z);
+    const cv::Point2f expected = Project(tc.calib, T1.inverse() * P0);
+    err.push_back(cv::norm(t.left - expected));
+  }
+  ASSERT_GT(err.size(), 0.8 * first.size()) << "too few tracks survived a small motion";
+  std::sort(err.begin(), err.end());
+  EXPECT_LT(err[err.size() / 2], 0.3);
+  EXPECT_LT(err[err.size() * 9 / 10], 1.0);
+  EXPECT_EQ(tracker.tracked_from_previous(), static_cast<int>(err.size()));
+}
+
+TEST(VioFeatureTracker, GyroPredictedStartKeepsTracksThroughAFastTurn) {
+  const TrackerCase tc;
+  const double angle = 14.0 * M_PI / 180.0;  // one 5 Hz frame at 70°/s: ~70 px at f = 290 px
+  Eigen::Isometry3d T1 = Eigen::Isometry3d::Identity();
+  T1.linear() = ExpSO3(Eigen::Vector3d(0.0, angle, 0.0));
+  const StereoFrame f0 = testing::RenderStereo(tc.plane, Eigen::Isometry3d::Identity(), tc.calib, 1.0, 3);
+  const StereoFrame f1 = testing::RenderStereo(tc.plane, T1, tc.calib, 1.0, 4);
+  FeatureTrackerConfig config;
+  config.klt_levels = 1;  // a shallow pyramid cannot bridge the turn without the prediction
+  const auto survived = [&](const cv::Matx33d* H) {
+    FeatureTracker tracker(config);
+    tracker.Process(f0.left, f0.right);
+    const int before = static_cast<int>(tracker.tracks().size());
+    tracker.Process(f1.left, f1.right, H);
+    return static_cast<double>(tracker.tracked_from_previous()) / before;
+  };
+  const Eigen::Matrix3d H = tc.calib.K * T1.linear().transpose() * tc.calib.K.inverse();
+  cv::Matx33d Hcv;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) Hcv(r, c) = H(r, c);
+  const double with = survived(&Hcv), without = survived(nullptr);
+  EXPECT_GT(with, 0.5) << "with the gyro prediction";
+  EXPECT_LT(without, 0.5 * with) << "the test turn is too easy: KLT alone follows it";
+}
+
+}  // namespace
+}  // namespace regolith::slam::vio
