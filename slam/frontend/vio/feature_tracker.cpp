@@ -1,5 +1,7 @@
 #include "slam/frontend/vio/feature_tracker.h"
 
+#include <algorithm>
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
@@ -49,7 +51,17 @@ void FeatureTracker::Reset() {
   tracked_ = 0;
 }
 
-const std::vector<Track>& FeatureTracker::Process(const cv::Mat& left, const cv::Mat& right, const cv::Matx33d* H_cur_prev) {
+const std::vector<Track>& FeatureTracker::Process(const cv::Mat& left_in, const cv::Mat& right_in,
+                                                  const cv::Matx33d* H_cur_prev) {
+  // Gain compensation: KLT assumes constant brightness, and auto exposure changes the gain from
+  // frame to frame. Both images are scaled so that the left mean stays at the first frame's.
+  const double mean = std::max(1.0, cv::mean(left_in)[0]);
+  if (previous_pyramid_.empty()) reference_mean_ = mean;
+  cv::Mat left = left_in, right = right_in;
+  if (std::abs(mean - reference_mean_) > 0.5) {
+    left_in.convertTo(left, CV_8U, reference_mean_ / mean);
+    right_in.convertTo(right, CV_8U, reference_mean_ / mean);
+  }
   std::vector<cv::Mat> pyramid = Pyramid(left, config_);
   if (previous_pyramid_.empty()) tracks_.clear();
   else TrackFromPrevious(pyramid, H_cur_prev);
@@ -84,20 +96,31 @@ void FeatureTracker::TrackFromPrevious(const std::vector<cv::Mat>& pyramid, cons
     previous.push_back(p0[i]);
   }
   tracks_ = std::move(kept);
-  RejectWithRansac(previous);
+  // RANSAC tests the parallax left after the predicted rotation: a pure rotation (a turn in
+  // place) has none, and its fundamental matrix is degenerate.
+  std::vector<cv::Point2f> predicted = previous;
+  if (H_cur_prev) {
+    for (auto& p : predicted) {
+      const cv::Vec3d h = (*H_cur_prev) * cv::Vec3d(p.x, p.y, 1.0);
+      if (h[2] > 1e-6) p = cv::Point2f(static_cast<float>(h[0] / h[2]), static_cast<float>(h[1] / h[2]));
+    }
+  }
+  RejectWithRansac(previous, predicted);
 }
 
-void FeatureTracker::RejectWithRansac(const std::vector<cv::Point2f>& previous) {
+void FeatureTracker::RejectWithRansac(const std::vector<cv::Point2f>& previous, const std::vector<cv::Point2f>& predicted) {
   if (tracks_.size() < 8) return;
   std::vector<cv::Point2f> current;
-  double motion2 = 0.0;
+  std::vector<double> parallax2;
   for (size_t i = 0; i < tracks_.size(); ++i) {
     current.push_back(tracks_[i].left);
-    const cv::Point2f d = tracks_[i].left - previous[i];
-    motion2 = std::max<double>(motion2, d.dot(d));
+    const cv::Point2f d = tracks_[i].left - predicted[i];
+    parallax2.push_back(d.dot(d));
   }
-  // Without image motion the fundamental matrix is undetermined: nothing to reject.
-  if (motion2 < 4.0 * config_.ransac_threshold_px * config_.ransac_threshold_px) return;
+  // Without parallax the fundamental matrix is undetermined: nothing to reject. The median
+  // parallax decides, so that a few bad tracks do not switch RANSAC on.
+  std::nth_element(parallax2.begin(), parallax2.begin() + parallax2.size() / 2, parallax2.end());
+  if (parallax2[parallax2.size() / 2] < 4.0 * config_.ransac_threshold_px * config_.ransac_threshold_px) return;
   std::vector<uchar> inlier;
   cv::setRNGSeed(0);
   const cv::Mat F = cv::findFundamentalMat(previous, current, cv::FM_RANSAC, config_.ransac_threshold_px, 0.99, 200, inlier);

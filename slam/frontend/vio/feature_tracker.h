@@ -3,11 +3,15 @@
 //  1. the tracks of the previous left image are followed into the new one by pyramidal KLT and
 //     kept when the backward track returns within max_fb_error_px (forward–backward check);
 //  2. outliers are removed by RANSAC on the fundamental matrix (cv::findFundamentalMat) of the
-//     previous→current correspondences (skipped below 8 tracks);
+//     previous→current correspondences (skipped below 8 tracks, and when the median parallax
+//     left after the gyro-predicted rotation is below 2 RANSAC thresholds: a pure rotation
+//     makes F degenerate);
 //  3. new Shi–Tomasi corners are detected per grid cell (bucketing), away from the surviving
 //     tracks, until max_features;
 //  4. every track is matched into the right image by KLT along the rectified row, with the
 //     same forward–backward check, |Δy| ≤ max_stereo_dy_px and a disparity ≥ min_disparity_px.
+// Before tracking both images are scaled to the first frame's mean grey level (gain
+// compensation: auto exposure would break KLT's brightness constancy).
 // Deterministic: the same images give the same tracks.
 #include <opencv2/core.hpp>
 #include <vector>
@@ -39,7 +43,7 @@ class FeatureTracker {
 
  private:
   void TrackFromPrevious(const std::vector<cv::Mat>& pyramid, const cv::Matx33d* H_cur_prev);
-  void RejectWithRansac(const std::vector<cv::Point2f>& previous);
+  void RejectWithRansac(const std::vector<cv::Point2f>& previous, const std::vector<cv::Point2f>& predicted);
   void Detect(const cv::Mat& left);
   void MatchRight(const std::vector<cv::Mat>& left_pyramid, const cv::Mat& right);
 
@@ -48,6 +52,7 @@ class FeatureTracker {
   std::vector<Track> tracks_;
   int64_t next_id_ = 0;
   int tracked_ = 0;
+  double reference_mean_ = 0.0;  ///< left mean grey level the images are scaled to
 };
 
 }  // namespace regolith::slam::vio

@@ -65,9 +65,9 @@ struct VioConfig {
   ImuNoiseConfig imu;
   int window_size = 8;                ///< states in the sliding window [frames]
   int max_iterations = 6;             ///< Ceres iterations per frame
-  double pixel_sigma_px = 0.7;        ///< 1σ of a corner's image position [px]
-  double huber_sigma = 2.0;           ///< robust loss: Huber threshold on the whitened reprojection error [σ]
-  int min_tracks = 15;                ///< fewer stereo-depth tracks: tracking lost [features]
+  double pixel_sigma_px = 0.5;        ///< 1σ of a corner's image position [px]
+  double huber_sigma = 3.0;           ///< robust loss: Huber threshold on the whitened reprojection error [σ]
+  int min_tracks = 8;                 ///< fewer tracks from the previous frame: tracking lost [features]
   double max_depth_m = 25.0;          ///< landmarks farther than this are not triangulated [m]
   double max_imu_gap_s = 0.05;        ///< a longer gap between IMU samples is a tracking loss [s]
   double min_mean_intensity = 4.0;    ///< a darker left image is a black frame: tracking lost [grey levels]

@@ -150,6 +150,10 @@ OdometryEstimate VioOdometry::Initialize(const StereoFrame& frame) {
   vio::Vector15d sigma;
   const bool restart = last_good_.has_value();
   if (restart) {  // in motion, dead-reckoned from the last estimate across the loss
+    if (imu_.empty() || t - imu_.back().t_ns > Nanoseconds(config_.max_imu_gap_s)) {
+      waiting.reason = "tracking lost: waiting for the IMU to resume";  // the same loss, not a new one
+      return waiting;
+    }
     const LastGood& last = *last_good_;
     T0 = last.T_odom_body;
     v = last.velocity;
