@@ -136,6 +136,10 @@ nlohmann::json EvaluateTrajectory(const std::string& dataset_dir, const std::str
     j[name] = {{"translation_rmse_m", r.translation_rmse_m}, {"rotation_rmse_deg", r.rotation_rmse_rad * kDeg},
                {"count", r.count}};
   }
+  const slam::DriftResult drift = slam::DriftOverDistance(e, g, 10.0);
+  j["drift_10m"] = {{"translation_percent", drift.translation_percent}, {"yaw_deg_per_m", drift.yaw_deg_per_m},
+                    {"count", drift.count}};
+  j["roll_pitch_rmse_deg"] = slam::TiltRmse(e, g) * kDeg;
   if (!loops_csv.empty()) j["loops"] = EvaluateFrameLoops(dataset_dir, loops_csv, options);
   return j;
 }

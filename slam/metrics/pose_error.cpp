@@ -134,6 +134,46 @@ RpeResult RpeOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
   return FinishRpe(r);
 }
 
+DriftResult DriftOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
+                              const std::vector<Eigen::Isometry3d>& T_world_gt, double distance_m) {
+  CheckSameSize(T_world_est.size(), T_world_gt.size(), "DriftOverDistance");
+  if (!(distance_m > 0.0)) throw std::invalid_argument("DriftOverDistance: distance must be > 0");
+  std::vector<double> s(T_world_gt.size(), 0.0);
+  for (size_t i = 1; i < T_world_gt.size(); ++i)
+    s[i] = s[i - 1] + (T_world_gt[i].translation() - T_world_gt[i - 1].translation()).norm();
+  DriftResult r;
+  double sum_t = 0.0, sum_yaw = 0.0;
+  size_t j = 0;
+  for (size_t i = 0; i < T_world_gt.size(); ++i) {
+    j = std::max(j, i);
+    while (j < T_world_gt.size() && s[j] - s[i] < distance_m) ++j;
+    if (j == T_world_gt.size()) break;
+    const Eigen::Isometry3d E = (T_world_gt[i].inverse() * T_world_gt[j]).inverse() * (T_world_est[i].inverse() * T_world_est[j]);
+    const double length = s[j] - s[i];
+    sum_t += E.translation().norm() / length;
+    sum_yaw += std::abs(std::atan2(E.linear()(1, 0), E.linear()(0, 0))) * 180.0 / M_PI / length;
+    ++r.count;
+  }
+  if (r.count > 0) {
+    r.translation_percent = 100.0 * sum_t / r.count;
+    r.yaw_deg_per_m = sum_yaw / r.count;
+  }
+  return r;
+}
+
+double TiltRmse(const std::vector<Eigen::Isometry3d>& T_world_est, const std::vector<Eigen::Isometry3d>& T_world_gt) {
+  CheckSameSize(T_world_est.size(), T_world_gt.size(), "TiltRmse");
+  if (T_world_est.empty()) return 0.0;
+  double sum = 0.0;
+  for (size_t i = 0; i < T_world_est.size(); ++i) {
+    const Eigen::Vector3d g_est = T_world_est[i].linear().transpose() * -Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d g_gt = T_world_gt[i].linear().transpose() * -Eigen::Vector3d::UnitZ();
+    const double angle = std::atan2(g_est.cross(g_gt).norm(), g_est.dot(g_gt));
+    sum += angle * angle;
+  }
+  return std::sqrt(sum / T_world_est.size());
+}
+
 Eigen::Isometry3d GravityAlignedFrame(const Eigen::Isometry3d& T_world_body) {
   const Eigen::Matrix3d R = T_world_body.linear();
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();

@@ -49,6 +49,22 @@ RpeResult Rpe(const std::vector<Eigen::Isometry3d>& T_world_est,
 RpeResult RpeOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
                           const std::vector<Eigen::Isometry3d>& T_world_gt, double distance_m);
 
+/// Odometry drift over a ground-truth path length, the way VIO papers report it: for every
+/// pose i and the first pose j whose ground-truth path length from i reaches distance_m, the
+/// relative translation error ‖t(E)‖ and the relative yaw error |yaw(R_gt,ijᵀ R_est,ij)| of
+/// E = (T_gt,i⁻¹ T_gt,j)⁻¹ (T_est,i⁻¹ T_est,j), each divided by the path length i→j.
+struct DriftResult {
+  double translation_percent = 0.0;  ///< mean ‖t(E)‖ / length × 100 [%]
+  double yaw_deg_per_m = 0.0;        ///< mean |yaw(E)| / length [°/m]
+  int count = 0;                     ///< pairs (0: the path is shorter than distance_m)
+};
+DriftResult DriftOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
+                              const std::vector<Eigen::Isometry3d>& T_world_gt, double distance_m);
+/// RMSE of the roll/pitch error, the angle between the estimated and the true gravity
+/// direction in the body frame, without alignment (a gravity-aligned odometry frame observes
+/// it) [rad].
+double TiltRmse(const std::vector<Eigen::Isometry3d>& T_world_est, const std::vector<Eigen::Isometry3d>& T_world_gt);
+
 /// The gravity-aligned frame at a body pose, as SubmapBuilder builds a submap origin: the
 /// position of the body, z up (world gravity along −z), x the body x made horizontal (body y
 /// when body x is vertical). The ground-truth submap origin is this of the exact body pose.

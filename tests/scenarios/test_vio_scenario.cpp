@@ -15,6 +15,7 @@
 #include "sim/motion/imu.h"
 #include "sim/motion/trajectory.h"
 #include "sim/render/renderer.h"
+#include "slam/common/se3.h"
 #include "slam/frontend/vio/vio_odometry.h"
 #include "terrain/terrain.h"
 
@@ -45,6 +46,7 @@ struct Events {
 
 struct Drive {
   std::map<int64_t, Eigen::Isometry3d> estimate, truth;
+  std::map<int64_t, slam::Matrix6d> cov;  ///< reported Σ of the estimate
   std::map<int64_t, std::string> invalid;  ///< frames without an estimate and why
   std::vector<slam::VioOdometry::Loss> losses;
   Eigen::Vector3d gyro_bias_est, gyro_bias_true;
@@ -82,6 +84,7 @@ Drive RunVio(const Events& ev) {
     }
     d.reinitialized += est.reinitialized ? 1 : 0;
     d.estimate[t_ns] = est.T_odom_body;
+    d.cov[t_ns] = est.cov;
     d.truth[t_ns] = trajectory.At(t_ns).T_world_body;
   }
   d.losses = vio.losses();
@@ -92,6 +95,7 @@ Drive RunVio(const Events& ev) {
 struct Accuracy {
   double rpe_mean = 0, rpe_max = 0;  ///< translation error over 5 m segments / 5 m
   double tilt_max_deg = 0;           ///< worst roll/pitch error (angle between gravity directions)
+  double nees_mean = 0;              ///< mean ξᵀΣ⁻¹ξ of the pose error against the reported Σ (6-dof)
   int segments = 0;
 };
 
@@ -119,6 +123,16 @@ Accuracy Score(const Drive& d, double segment_m) {
     const Eigen::Vector3d g_gt = d.truth.at(t).linear().transpose() * -Eigen::Vector3d::UnitZ();
     a.tilt_max_deg = std::max(a.tilt_max_deg, std::acos(std::clamp(g_est.dot(g_gt), -1.0, 1.0)) * 180.0 / M_PI);
   }
+  double nees = 0;
+  int n = 0;
+  for (const int64_t t : ts) {
+    const slam::Vector6d xi = slam::Ominus(d.truth.at(t), d.estimate.at(t));  // T_gt = T_est·Exp(ξ)
+    const slam::Matrix6d& S = d.cov.at(t);
+    if (S.trace() <= 0) continue;
+    nees += xi.dot(S.ldlt().solve(xi));
+    ++n;
+  }
+  a.nees_mean = n ? nees / n : NAN;
   return a;
 }
 
@@ -134,7 +148,7 @@ TEST(ScenarioVio, QuickLabLoopDriftsLittleAndEstimatesTheGyroBias) {
   const Accuracy a = Score(d, 5.0);
   std::cout << "VIO quick lab loop: RPE(5 m) mean " << 100 * a.rpe_mean << " % max " << 100 * a.rpe_max
             << " %, worst tilt " << a.tilt_max_deg << " deg, gyro bias error " << (d.gyro_bias_est - d.gyro_bias_true).norm()
-            << " rad/s, losses " << d.losses.size() << "\n";
+            << " rad/s, losses " << d.losses.size() << ", mean NEES " << a.nees_mean << " (6-dof)\n";
   ASSERT_GT(a.segments, 50);
   EXPECT_LT(a.rpe_mean, 0.03) << "mean translation drift over 5 m segments";
   EXPECT_LT(a.rpe_max, 0.06) << "worst translation drift over 5 m segments";

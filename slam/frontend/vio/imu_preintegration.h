@@ -11,7 +11,8 @@
 // so that, for states i and j (world gravity g, body = IMU frame),
 //     R_j = R_i·ΔR,   v_j = v_i + g·Δt + R_i·Δv,   p_j = p_i + v_i·Δt + ½g·Δt² + R_i·Δp.
 // The attitude at mid-interval keeps the rotation of the specific force (≈ g) over δt out of
-// the error: with ΔR_k instead, 0.8 rad/s and 5 ms would cost 4 mm/s in 0.2 s.
+// the error: with ΔR_k instead, a 0.8 rad/s roll in 5 ms steps costs ~1 cm/s in 0.5 s (a turn
+// about gravity leaves it unchanged).
 //
 // Bias Jacobians, the exact derivatives of the scheme above (Forster eq. 44 with ΔR_m):
 //     ∂ΔR_m/∂b_g = E_mᵀ·J_R − J_r(½ω̂δt)·½δt,   E_m = Exp(½ω̂δt)      (J_R = ∂ΔR/∂b_g, right)

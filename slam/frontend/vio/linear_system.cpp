@@ -11,10 +11,12 @@ namespace {
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// A landmark's rows of H: its 3×3 block, gradient and the blocks to the state blocks it meets
+// (by tangent offset), so that eliminating it only touches the states that observe it.
 struct LandmarkRows {
   Eigen::Matrix3d H_ll = Eigen::Matrix3d::Zero();
   Eigen::Vector3d g_l = Eigen::Vector3d::Zero();
-  Eigen::MatrixXd H_lx;  ///< 3 × n
+  std::map<int, Eigen::MatrixXd> H_lx;  ///< tangent offset of a state block → 3 × its tangent size
 };
 
 // Residuals and tangent Jacobians of one factor at the current values; false if it fails.
@@ -97,11 +99,14 @@ ReducedSystem LinearizeAndEliminate(const std::vector<FactorRef>& factors, const
           if (offset[b] >= 0) sys.H.block(offset[a], offset[b], tangent[a], tangent[b]) += J[a].transpose() * J[b];
       } else {
         LandmarkRows& rows = lm[f.blocks[a]];
-        if (rows.H_lx.size() == 0) rows.H_lx = Eigen::MatrixXd::Zero(3, n);
         rows.H_ll += J[a].transpose() * J[a];
         rows.g_l += J[a].transpose() * r;
-        for (size_t b = 0; b < nb; ++b)
-          if (offset[b] >= 0) rows.H_lx.block(0, offset[b], 3, tangent[b]) += J[a].transpose() * J[b];
+        for (size_t b = 0; b < nb; ++b) {
+          if (offset[b] < 0) continue;
+          auto [it, fresh] = rows.H_lx.try_emplace(offset[b]);
+          if (fresh) it->second = Eigen::MatrixXd::Zero(3, tangent[b]);
+          it->second += J[a].transpose() * J[b];
+        }
       }
     }
   }
@@ -109,9 +114,12 @@ ReducedSystem LinearizeAndEliminate(const std::vector<FactorRef>& factors, const
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(rows.H_ll);
     if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * std::max(1.0, ldlt.vectorD().maxCoeff())))
       continue;
-    const Eigen::MatrixXd Hinv_Hlx = ldlt.solve(rows.H_lx);
-    sys.H -= rows.H_lx.transpose() * Hinv_Hlx;
-    sys.g -= Hinv_Hlx.transpose() * rows.g_l;
+    const Eigen::Vector3d Hinv_g = ldlt.solve(rows.g_l);
+    for (const auto& [oa, Ba] : rows.H_lx) {
+      const Eigen::MatrixXd Hinv_Ba = ldlt.solve(Ba);  // H_ll⁻¹·H_la
+      sys.g.segment(oa, Ba.cols()) -= Ba.transpose() * Hinv_g;
+      for (const auto& [ob, Bb] : rows.H_lx) sys.H.block(ob, oa, Bb.cols(), Ba.cols()) -= Bb.transpose() * Hinv_Ba;
+    }
   }
   sys.H = 0.5 * (sys.H + sys.H.transpose());
   return sys;

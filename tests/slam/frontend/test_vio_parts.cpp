@@ -8,6 +8,7 @@
 
 #include "slam/common/se3.h"
 #include "slam/frontend/vio/feature_tracker.h"
+#include "slam/frontend/vio/imu_preintegration.h"
 #include "slam/frontend/vio/linear_system.h"
 #include "slam/frontend/vio/marginalization_prior.h"
 #include "slam/frontend/vio/pose_manifold.h"
@@ -129,7 +130,10 @@ TEST(VioMarginalization, SchurPriorGivesTheExactMarginalOfALinearGaussianProblem
       {owned[2].get(), nullptr, {x1.data(), x2.data()}}, {owned[3].get(), nullptr, {l.data(), x0.data()}},
       {owned[4].get(), nullptr, {l.data(), x1.data()}},  {owned[5].get(), nullptr, {l.data(), x2.data()}}};
   const std::vector<StateBlock> states = {{x0.data(), 3, nullptr}, {x1.data(), 3, nullptr}, {x2.data(), 3, nullptr}};
-  const ReducedSystem full = LinearizeAndEliminate(all, states, {l.data()});
+  // The reference keeps l as a state: the plain joint information, inverted, no Schur code.
+  std::vector<StateBlock> joint = states;
+  joint.push_back({l.data(), 3, nullptr});
+  const ReducedSystem full = LinearizeAndEliminate(all, joint, {});
   const Eigen::MatrixXd cov_x12 = full.H.inverse().block(3, 3, 6, 6);
 
   // Marginalise x0 with its factors and the landmark (all observations of l).
@@ -152,7 +156,11 @@ TEST(VioMarginalization, SchurPriorGivesTheExactMarginalOfALinearGaussianProblem
   // The Gauss–Newton step of the reduced problem equals that of the full one on (x1, x2).
   const Eigen::VectorXd step_full = -full.H.ldlt().solve(full.g);
   const Eigen::VectorXd step_after = -remaining.H.ldlt().solve(remaining.g);
-  EXPECT_LT((step_after - step_full.tail(6)).norm(), 1e-8 * std::max(1.0, step_full.norm()));
+  EXPECT_LT((step_after - step_full.segment(3, 6)).norm(), 1e-8 * std::max(1.0, step_full.norm()));
+  // Eliminating l by the Schur complement gives the same (x0, x1, x2) information as the joint.
+  const ReducedSystem eliminated = LinearizeAndEliminate(all, states, {l.data()});
+  const Eigen::MatrixXd cov_joint = full.H.inverse().topLeftCorner(9, 9);
+  EXPECT_LT((eliminated.H.inverse() - cov_joint).norm(), 1e-8 * cov_joint.norm());
 }
 
 struct TrackerCase {
@@ -229,6 +237,33 @@ TEST(VioFeatureTracker, GyroPredictedStartKeepsTracksThroughAFastTurn) {
   const double with = survived(&Hcv), without = survived(nullptr);
   EXPECT_GT(with, 0.5) << "with the gyro prediction";
   EXPECT_LT(without, 0.5 * with) << "the test turn is too easy: KLT alone follows it";
+}
+
+}  // namespace
+}  // namespace regolith::slam::vio
+
+namespace regolith::slam::vio {
+namespace {
+
+// A roll at 0.8 rad/s at rest turns gravity in the body frame: the case where the specific
+// force must be rotated by the mid-interval attitude (the simulator's rover paths turn mostly
+// about gravity, which leaves it unchanged). With ΔR_k instead of ΔR_m, Δv is off by ~1 cm/s.
+TEST(VioPreintegration, RollAtRestMatchesTheAnalyticDeltas) {
+  const double w = 0.8, g = 9.81, rate = 200.0, span = 0.5;
+  std::vector<ImuSample> samples;
+  for (int k = 0; k <= static_cast<int>(span * rate) + 1; ++k) {
+    const double t = k / rate;
+    const Eigen::Matrix3d R_wb = ExpSO3(Eigen::Vector3d(w * t, 0, 0));
+    samples.push_back({static_cast<int64_t>(std::llround(t * 1e9)), Eigen::Vector3d(w, 0, 0),
+                       R_wb.transpose() * Eigen::Vector3d(0, 0, g)});  // specific force at rest
+  }
+  ImuPreintegration pre(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), ImuNoiseConfig{});
+  ASSERT_TRUE(pre.IntegrateSpan(samples, 0, static_cast<int64_t>(span * 1e9)));
+  // At rest from R_0 = I: v_j = v_i = 0, p_j = p_i, so Δv = −g_w·Δt and Δp = −½g_w·Δt², g_w = (0, 0, −g).
+  const Eigen::Vector3d dv_true(0, 0, g * span), dp_true(0, 0, 0.5 * g * span * span);
+  EXPECT_LT((pre.dv() - dv_true).norm(), 1e-3) << pre.dv().transpose();
+  EXPECT_LT((pre.dp() - dp_true).norm(), 1e-3) << pre.dp().transpose();
+  EXPECT_LT(LogSO3(ExpSO3(Eigen::Vector3d(w * span, 0, 0)).transpose() * pre.dR()).norm(), 1e-9);
 }
 
 }  // namespace

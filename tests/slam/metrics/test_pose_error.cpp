@@ -58,3 +58,38 @@ TEST(PoseError, MismatchedSizesAreAnError) {
 
 }  // namespace
 }  // namespace regolith::slam
+
+namespace regolith::slam {
+namespace {
+
+// A straight 20 m drive along x (1 cm steps) whose estimate turns at a constant 0.1°/m of yaw
+// and reads a 2° roll: the drift per 10 m and the tilt error are those numbers.
+TEST(PoseError, DriftOverDistanceAndTiltOfAKnownYawRateError) {
+  std::vector<Eigen::Isometry3d> gt, est;
+  const double yaw_per_m = 0.1 * M_PI / 180.0, roll = 2.0 * M_PI / 180.0;
+  Eigen::Isometry3d T_est = Eigen::Isometry3d::Identity();
+  for (int k = 0; k <= 2000; ++k) {
+    Eigen::Isometry3d T_gt = Eigen::Isometry3d::Identity();
+    T_gt.translation() = Eigen::Vector3d(0.01 * k, 0, 0);
+    gt.push_back(T_gt);
+    if (k > 0) {  // the same body-frame step, turned by the yaw error
+      Eigen::Isometry3d step = Eigen::Isometry3d::Identity();
+      step.translation() = Eigen::Vector3d(0.01, 0, 0);
+      step.linear() = Eigen::AngleAxisd(0.01 * yaw_per_m, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      T_est = T_est * step;
+    }
+    Eigen::Isometry3d tilted = T_est;
+    tilted.linear() = T_est.linear() * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    est.push_back(tilted);
+  }
+  const DriftResult d = DriftOverDistance(est, gt, 10.0);
+  EXPECT_EQ(d.count, 1001);
+  EXPECT_NEAR(d.yaw_deg_per_m, 0.1, 1e-3);
+  // Over 10 m an arc of 1° total turn ends ½·10 m·(1° in rad) = 8.7 cm to the side: 0.87 %.
+  EXPECT_NEAR(d.translation_percent, 100.0 * 0.5 * 10.0 * (10.0 * yaw_per_m) / 10.0, 0.01);
+  EXPECT_NEAR(TiltRmse(est, gt), roll, 1e-9);
+  EXPECT_EQ(DriftOverDistance(est, gt, 100.0).count, 0) << "a path shorter than the distance has no pairs";
+}
+
+}  // namespace
+}  // namespace regolith::slam
