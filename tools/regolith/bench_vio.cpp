@@ -112,6 +112,11 @@ int Run(const VioBenchArgs& a) {
   std::printf("bare_klt_plus_sgm_mean_ms: %.1f\n", b.mean_ms);
   std::printf("bare_klt_plus_sgm_p95_ms: %.1f\n", b.p95_ms);
   std::printf("ratio_vio_vs_bare_klt_sgm: %.2f\n", b.mean_ms > 0 ? v.mean_ms / b.mean_ms : 0.0);
+  const auto& st = vio.timings();
+  const double n = std::max(1, valid);
+  std::printf("vio_stage_mean_ms: tracking %.1f, optimisation %.1f, covariance %.1f, marginalisation %.1f\n",
+              1e3 * st.tracking_s / n, 1e3 * st.optimization_s / n, 1e3 * st.covariance_s / n,
+              1e3 * st.marginalization_s / n);
   return 0;
 }
 

@@ -236,18 +236,26 @@ OdometryEstimate VioOdometry::Track(const StereoFrame& frame) {
   auto pre = std::make_shared<ImuPreintegration>(window_.newest().gyro_bias(), window_.newest().accel_bias(), config_.imu);
   if (!pre->IntegrateSpan(ImuSpan(t_prev, t), t_prev, t)) return Lose(t, "IMU samples do not cover the frame interval");
   const cv::Matx33d H_cur_prev = InfiniteHomography(calib_, pre->dR());
+  auto t0 = SteadyClock::now();
   const auto& tracks = tracker_.Process(frame.left, frame.right, &H_cur_prev);
+  timings_.tracking_s += SecondsSince(t0);
   if (tracker_.tracked_from_previous() < config_.min_tracks)
     return Lose(t, std::to_string(tracker_.tracked_from_previous()) + " tracks from the previous frame < min_tracks " +
                        std::to_string(config_.min_tracks));
   window_.AddState(t, std::move(pre));
   window_.AddObservations(tracks);
+  t0 = SteadyClock::now();
   window_.Optimize();
+  timings_.optimization_s += SecondsSince(t0);
   const vio::WindowState& s = window_.newest();
   if (!s.T().matrix().allFinite() || !s.velocity().allFinite() || s.velocity().norm() > 20.0)
     return Lose(t, "the window optimisation diverged");
+  t0 = SteadyClock::now();
   OdometryEstimate est = Output(t, false);
+  timings_.covariance_s += SecondsSince(t0);
+  t0 = SteadyClock::now();
   window_.MarginalizeIfFull();
+  timings_.marginalization_s += SecondsSince(t0);
   return est;
 }
 

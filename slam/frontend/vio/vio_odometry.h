@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "slam/frontend/odometry.h"
+#include "slam/common/stopwatch.h"
 #include "slam/frontend/vio/vio_window.h"
 
 namespace regolith::slam {
@@ -55,6 +56,11 @@ class VioOdometry : public Odometry {
   Eigen::Vector3d gyro_bias() const { return window_.newest().gyro_bias(); }
   Eigen::Vector3d accel_bias() const { return window_.newest().accel_bias(); }
   const vio::FeatureTracker& tracker() const { return tracker_; }
+  /// Wall-clock seconds per stage, summed over all frames (for benchmarks, never asserted).
+  struct Timings {
+    double tracking_s = 0, optimization_s = 0, covariance_s = 0, marginalization_s = 0;
+  };
+  const Timings& timings() const { return timings_; }
   const VioConfig& config() const { return config_; }
 
  private:
@@ -92,6 +98,7 @@ class VioOdometry : public Odometry {
   Eigen::Isometry3d T_base_ = Eigen::Isometry3d::Identity();  ///< the window's first pose
   std::vector<Frame> history_;
   std::vector<Loss> losses_;
+  Timings timings_;
   struct MotionCache {
     size_t from = 0, upto = 0;
     bool valid = false;
