@@ -3,7 +3,8 @@
 // a regolith dataset. Trajectories in TUM (seconds, or integer nanosecond stamps), EuRoC CSV
 // (t_ns, p, q_wxyz) or KITTI poses (left-camera poses, with DATASET/kitti/times.txt) are
 // associated with the ground truth by nearest time stamp, aligned rigidly (Horn/Umeyama SE(3),
-// as evo_ape --align) and scored: ATE RMSE, RPE over 1 m and 5 m. Loop closures given as pairs
+// as evo_ape --align) and scored: ATE RMSE, RPE over 1 m and 5 m, odometry drift over 10 m
+// (translation %, yaw °/m) and the roll/pitch RMSE (unaligned). Loop closures given as pairs
 // of frame times are scored against the dataset's frame_overlap.csv.
 #include <nlohmann/json.hpp>
 
