@@ -58,6 +58,9 @@ TEST(Evaluate, AteEqualsTheHandComputedValueAfterAlignment) {
     const nlohmann::json r = EvaluateTrajectory(dir, dir + "/est.tum", "", EvaluateOptions{});
     EXPECT_EQ(r["associated"].get<int>(), 4) << (ns ? "ns stamps" : "second stamps");
     EXPECT_NEAR(r["ate_rmse_m"].get<double>(), kD, 1e-6) << (ns ? "ns stamps" : "second stamps");
+    // The estimate is the truth turned about z: no roll/pitch error; 6 m of path has no 10 m pair.
+    EXPECT_NEAR(r["roll_pitch_rmse_deg"].get<double>(), 0.0, 1e-6);
+    EXPECT_EQ(r["drift_10m"]["count"].get<int>(), 0);
   }
 }
 
