@@ -122,7 +122,6 @@ OdometryEstimate VioOdometry::Lose(int64_t t_ns, const std::string& reason) {
   losses_.push_back({t_ns, reason});
   window_.Reset();
   tracker_.Reset();
-  lost_ = true;
   OdometryEstimate est;
   est.t_ns = t_ns;
   est.reason = "tracking lost: " + reason;
@@ -281,7 +280,6 @@ OdometryEstimate VioOdometry::Output(int64_t t_ns, bool reinitialized) {
   history_.push_back(f);
   last_good_ = LastGood{t_ns, T, window_.newest().velocity(), window_.newest().gyro_bias(), window_.newest().accel_bias(),
                         est.cov};
-  lost_ = false;
   return est;
 }
 

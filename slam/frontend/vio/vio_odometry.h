@@ -93,7 +93,6 @@ class VioOdometry : public Odometry {
   std::vector<ImuSample> imu_;
   Eigen::Isometry3d T_initial_ = Eigen::Isometry3d::Identity();
   std::optional<LastGood> last_good_;  ///< the last valid estimate (after a loss: the dead-reckoning start)
-  bool lost_ = false;                  ///< a loss happened since the last valid estimate
   Matrix6d cov_base_ = Matrix6d::Zero();     ///< covariance carried into the current window
   Eigen::Isometry3d T_base_ = Eigen::Isometry3d::Identity();  ///< the window's first pose
   std::vector<Frame> history_;

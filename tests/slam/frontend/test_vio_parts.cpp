@@ -264,6 +264,15 @@ TEST(VioPreintegration, RollAtRestMatchesTheAnalyticDeltas) {
   EXPECT_LT((pre.dv() - dv_true).norm(), 1e-3) << pre.dv().transpose();
   EXPECT_LT((pre.dp() - dp_true).norm(), 1e-3) << pre.dp().transpose();
   EXPECT_LT(LogSO3(ExpSO3(Eigen::Vector3d(w * span, 0, 0)).transpose() * pre.dR()).norm(), 1e-9);
+  // Re-propagating at new biases equals integrating at them from the start.
+  const Eigen::Vector3d bg(0.01, -0.02, 0.005), ba(0.1, 0.05, -0.2);
+  ImuPreintegration fresh(bg, ba, ImuNoiseConfig{});
+  ASSERT_TRUE(fresh.IntegrateSpan(samples, 0, static_cast<int64_t>(span * 1e9)));
+  pre.Repropagate(bg, ba);
+  EXPECT_LT((pre.dv() - fresh.dv()).norm(), 1e-12);
+  EXPECT_LT((pre.dp() - fresh.dp()).norm(), 1e-12);
+  EXPECT_LT((pre.J_p_bg() - fresh.J_p_bg()).norm(), 1e-12);
+  EXPECT_LT((pre.covariance() - fresh.covariance()).norm(), 1e-15);
 }
 
 }  // namespace
