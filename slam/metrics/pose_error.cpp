@@ -81,6 +81,27 @@ double AteRmse(const std::vector<Eigen::Isometry3d>& T_world_est,
 
 namespace {
 
+// Ground-truth path length up to every pose [m].
+std::vector<double> PathLength(const std::vector<Eigen::Isometry3d>& T_world_gt) {
+  std::vector<double> s(T_world_gt.size(), 0.0);
+  for (size_t i = 1; i < T_world_gt.size(); ++i)
+    s[i] = s[i - 1] + (T_world_gt[i].translation() - T_world_gt[i - 1].translation()).norm();
+  return s;
+}
+
+// Calls pair(i, j) for every pose i and the first j whose path length from i reaches distance_m
+// (poses that never reach it are left out).
+template <class Pair>
+void ForEachPairOverDistance(const std::vector<double>& s, double distance_m, Pair pair) {
+  size_t j = 0;
+  for (size_t i = 0; i < s.size(); ++i) {
+    j = std::max(j, i);
+    while (j < s.size() && s[j] - s[i] < distance_m) ++j;
+    if (j == s.size()) break;
+    pair(i, j);
+  }
+}
+
 // Adds the squared error of the relative motion i -> j (est against gt) to r's sums.
 void AddRelativeError(const std::vector<Eigen::Isometry3d>& T_world_est, const std::vector<Eigen::Isometry3d>& T_world_gt,
                       size_t i, size_t j, RpeResult* r) {
@@ -119,18 +140,9 @@ RpeResult RpeOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
                           const std::vector<Eigen::Isometry3d>& T_world_gt, double distance_m) {
   CheckSameSize(T_world_est.size(), T_world_gt.size(), "RpeOverDistance");
   if (!(distance_m > 0.0)) throw std::invalid_argument("RpeOverDistance: distance must be > 0");
-  std::vector<double> s(T_world_gt.size(), 0.0);  // ground-truth path length up to pose i [m]
-  for (size_t i = 1; i < T_world_gt.size(); ++i) {
-    s[i] = s[i - 1] + (T_world_gt[i].translation() - T_world_gt[i - 1].translation()).norm();
-  }
   RpeResult r;
-  size_t j = 0;
-  for (size_t i = 0; i < T_world_gt.size(); ++i) {
-    j = std::max(j, i);
-    while (j < T_world_gt.size() && s[j] - s[i] < distance_m) ++j;
-    if (j == T_world_gt.size()) break;
-    AddRelativeError(T_world_est, T_world_gt, i, j, &r);
-  }
+  ForEachPairOverDistance(PathLength(T_world_gt), distance_m,
+                          [&](size_t i, size_t j) { AddRelativeError(T_world_est, T_world_gt, i, j, &r); });
   return FinishRpe(r);
 }
 
@@ -138,22 +150,16 @@ DriftResult DriftOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
                               const std::vector<Eigen::Isometry3d>& T_world_gt, double distance_m) {
   CheckSameSize(T_world_est.size(), T_world_gt.size(), "DriftOverDistance");
   if (!(distance_m > 0.0)) throw std::invalid_argument("DriftOverDistance: distance must be > 0");
-  std::vector<double> s(T_world_gt.size(), 0.0);
-  for (size_t i = 1; i < T_world_gt.size(); ++i)
-    s[i] = s[i - 1] + (T_world_gt[i].translation() - T_world_gt[i - 1].translation()).norm();
+  const std::vector<double> s = PathLength(T_world_gt);
   DriftResult r;
   double sum_t = 0.0, sum_yaw = 0.0;
-  size_t j = 0;
-  for (size_t i = 0; i < T_world_gt.size(); ++i) {
-    j = std::max(j, i);
-    while (j < T_world_gt.size() && s[j] - s[i] < distance_m) ++j;
-    if (j == T_world_gt.size()) break;
+  ForEachPairOverDistance(s, distance_m, [&](size_t i, size_t j) {
     const Eigen::Isometry3d E = (T_world_gt[i].inverse() * T_world_gt[j]).inverse() * (T_world_est[i].inverse() * T_world_est[j]);
     const double length = s[j] - s[i];
     sum_t += E.translation().norm() / length;
     sum_yaw += std::abs(std::atan2(E.linear()(1, 0), E.linear()(0, 0))) * 180.0 / M_PI / length;
     ++r.count;
-  }
+  });
   if (r.count > 0) {
     r.translation_percent = 100.0 * sum_t / r.count;
     r.yaw_deg_per_m = sum_yaw / r.count;

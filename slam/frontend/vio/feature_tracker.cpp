@@ -73,7 +73,9 @@ const std::vector<Track>& FeatureTracker::Process(const cv::Mat& left_in, const 
 }
 
 void FeatureTracker::TrackFromPrevious(const std::vector<cv::Mat>& pyramid, const cv::Matx33d* H_cur_prev) {
-  std::vector<cv::Point2f> p0, p1;
+  // The predicted positions (previous ones without a gyro prediction) start KLT and, for the
+  // survivors, measure the parallax RANSAC needs.
+  std::vector<cv::Point2f> p0, predicted;
   for (const Track& t : tracks_) {
     p0.push_back(t.left);
     cv::Point2f guess = t.left;
@@ -81,11 +83,12 @@ void FeatureTracker::TrackFromPrevious(const std::vector<cv::Mat>& pyramid, cons
       const cv::Vec3d h = (*H_cur_prev) * cv::Vec3d(t.left.x, t.left.y, 1.0);
       if (h[2] > 1e-6) guess = cv::Point2f(static_cast<float>(h[0] / h[2]), static_cast<float>(h[1] / h[2]));
     }
-    p1.push_back(guess);
+    predicted.push_back(guess);
   }
+  std::vector<cv::Point2f> p1 = predicted;
   const std::vector<uchar> ok = TrackChecked(previous_pyramid_, pyramid, p0, &p1, cv::OPTFLOW_USE_INITIAL_FLOW, config_);
   std::vector<Track> kept;
-  std::vector<cv::Point2f> previous;
+  std::vector<cv::Point2f> previous, kept_predicted;
   for (size_t i = 0; i < tracks_.size(); ++i) {
     if (!ok[i]) continue;
     Track t = tracks_[i];
@@ -94,18 +97,12 @@ void FeatureTracker::TrackFromPrevious(const std::vector<cv::Mat>& pyramid, cons
     ++t.age;
     kept.push_back(t);
     previous.push_back(p0[i]);
+    kept_predicted.push_back(predicted[i]);
   }
   tracks_ = std::move(kept);
   // RANSAC tests the parallax left after the predicted rotation: a pure rotation (a turn in
   // place) has none, and its fundamental matrix is degenerate.
-  std::vector<cv::Point2f> predicted = previous;
-  if (H_cur_prev) {
-    for (auto& p : predicted) {
-      const cv::Vec3d h = (*H_cur_prev) * cv::Vec3d(p.x, p.y, 1.0);
-      if (h[2] > 1e-6) p = cv::Point2f(static_cast<float>(h[0] / h[2]), static_cast<float>(h[1] / h[2]));
-    }
-  }
-  RejectWithRansac(previous, predicted);
+  RejectWithRansac(previous, kept_predicted);
 }
 
 void FeatureTracker::RejectWithRansac(const std::vector<cv::Point2f>& previous, const std::vector<cv::Point2f>& predicted) {
