@@ -44,10 +44,11 @@ Mesh WorldMesh(const Terrain& terrain) {
     vertices += terrain.rock_prototypes[rock.prototype].vertices.size();
     triangles += terrain.rock_prototypes[rock.prototype].triangles.size();
   }
-  mesh.vertices.reserve(vertices + terrain.walls.vertices.size());
-  mesh.triangles.reserve(triangles + terrain.walls.triangles.size());
+  mesh.vertices.reserve(vertices + terrain.walls.vertices.size() + terrain.far_field.vertices.size());
+  mesh.triangles.reserve(triangles + terrain.walls.triangles.size() + terrain.far_field.triangles.size());
   for (const auto& rock : terrain.rocks) Append(terrain.rock_prototypes[rock.prototype], rock.T_world_rock, &mesh);
   Append(terrain.walls, Eigen::Affine3f::Identity(), &mesh);
+  Append(terrain.far_field, Eigen::Affine3f::Identity(), &mesh);
   return mesh;
 }
 

@@ -55,6 +55,10 @@ void ApplyEtna(TerrainConfig* c) {
   c->albedo.mean = 0.1;
   c->albedo.large_contrast = 0.3;
   c->sky_ambient = 0.08;
+  c->sky_horizon_ratio = 2.5;  // a clear sky brightens towards the horizon
+  c->far_field.enabled = true;
+  c->far_field.hill_relief_m = 6.0;  // the flanks of the volcano and its cones
+  c->far_field.planet_radius_m = 6.371e6;
 }
 
 // Lunar mare/highland mix: an equilibrium crater population, bright regolith, no sky light.
@@ -73,7 +77,11 @@ void ApplyLunar(TerrainConfig* c) {
   c->rocks.albedo_spread = 0.05f;
   c->albedo.mean = 0.22;
   c->albedo.large_contrast = 0.2;
-  c->sky_ambient = 0.0;
+  c->sky_ambient = 0.0;  // black sky: sky_horizon_ratio has nothing to shape
+  c->far_field.enabled = true;
+  c->far_field.hill_relief_m = 5.0;
+  c->far_field.hill_wavelength_m = 600.0;
+  c->far_field.planet_radius_m = 1.7374e6;  // the horizon of a rover camera is 2-3 km away
 }
 
 // Mars (Viking/Pathfinder-like): a Golombek rock field on reddish, medium-albedo soil.
@@ -88,6 +96,10 @@ void ApplyMars(TerrainConfig* c) {
   c->albedo.mean = 0.22;
   c->albedo.large_contrast = 0.25;
   c->sky_ambient = 0.15;
+  c->sky_horizon_ratio = 1.5;  // dust: a hazy sky, brighter low down
+  c->far_field.enabled = true;
+  c->far_field.hill_relief_m = 4.0;
+  c->far_field.planet_radius_m = 3.3895e6;
 }
 
 }  // namespace

@@ -83,6 +83,8 @@ bool TerrainConfig::IsValid(std::string* why) const {
   std::ostringstream out;
   if (cells > 20000.0) out << "resolution_m: " << resolution_m << " gives more than 20000 cells per side";
   if (cells < 2.0) out << "resolution_m: " << resolution_m << " gives fewer than 2 cells per side";
+  if (out.str().empty() && far_field.enabled && !(far_field.extent_m > 0.5 * size_m))
+    out << "far_field.extent_m: " << far_field.extent_m << " must be > half of size_m (" << 0.5 * size_m << ")";
   if (why) *why = out.str();
   return out.str().empty();
 }
@@ -108,6 +110,7 @@ Terrain Generate(const TerrainConfig& config) {
     t.rocks = PlaceRocks(config.rocks, t.height, t.rock_prototypes, config.seed);
   }
   if (config.wall_height_m > 0.0) t.walls = MakeWalls(t.height, config.wall_height_m);
+  t.far_field = MakeFarField(t.height, fbm, config.far_field, config.seed);  // after the craters: it meets the final border
   t.albedo = AlbedoField(config.albedo, noise::Mix64(config.seed ^ StreamId("albedo")));
   return t;
 }

@@ -8,6 +8,7 @@
 
 #include "terrain/albedo.h"
 #include "terrain/config_fields.h"
+#include "terrain/far_field.h"
 #include "terrain/heightfield.h"
 #include "terrain/mesh.h"
 #include "terrain/micro_relief.h"
@@ -90,6 +91,10 @@ struct TerrainConfig {
   AlbedoConfig albedo;
   double sky_ambient = 0.05;      ///< sky irradiance relative to the sun's [-] (0 on the Moon)
   double wall_height_m = 0.0;     ///< height of lab walls around the area above z = 0 (0: no walls) [m]
+  /// Sky radiance at the horizon / at the zenith; the mean is such that the sky still gives a
+  /// horizontal surface the irradiance sky_ambient (1 = a uniform sky) [-]
+  double sky_horizon_ratio = 1.0;
+  FarFieldConfig far_field;       ///< the terrain ring beyond the tile, out to the horizon
   /// The preset is listed first: a scenario file's other keys override the preset's defaults.
   template <class V>
   void VisitFields(V& v) {
@@ -103,9 +108,11 @@ struct TerrainConfig {
     v.Num("roughness", roughness, "-", Bound::Open(0.0, 1.0), "fBm gain per octave");
     v.Num("sky_ambient", sky_ambient, "-", Bound::NonNegative(), "sky irradiance relative to the sun's (0 on the Moon)");
     v.Num("wall_height_m", wall_height_m, "m", Bound::NonNegative(), "height of lab walls around the area (0: no walls)");
+    v.Num("sky_horizon_ratio", sky_horizon_ratio, "-", Bound::Closed(0.1, 10.0), "sky radiance at the horizon / at the zenith, at the same irradiance (1 = uniform)");
     v.Sub("craters", craters);
     v.Sub("rocks", rocks);
     v.Sub("albedo", albedo);
+    v.Sub("far_field", far_field);
   }
   static const config::EnumNames<Preset>& PresetNames();
   bool IsValid(std::string* why) const;  ///< bounds + cells per side + every section's IsValid
@@ -120,7 +127,8 @@ struct Crater {
   double freshness = 1.0;  ///< relief scale in (0, 1]: 1 = fresh profile, lower = degraded [-]
 };
 
-enum class SurfaceId : uint8_t { kGround = 1, kRock = 2, kWall = 3 };
+/// kFarField: the ring beyond the tile (far_field.h), low-resolution ground out to the horizon.
+enum class SurfaceId : uint8_t { kGround = 1, kRock = 2, kWall = 3, kFarField = 4 };
 
 struct RockInstance {
   int prototype = 0;              ///< index into Terrain::rock_prototypes
@@ -137,6 +145,7 @@ struct Terrain {
   std::vector<Mesh> rock_prototypes;  ///< unit-diameter meshes centred on their base (see MakeRockPrototypes)
   std::vector<RockInstance> rocks;
   Mesh walls;                          ///< static extra geometry (lab walls), world frame; may be empty
+  Mesh far_field;                      ///< the ring beyond the tile (MakeFarField), world frame; may be empty
   AlbedoField albedo;
   MicroRelief micro_relief;            ///< the fBm below the grid, as a bump; empty = none
   float wall_albedo = 0.6f;

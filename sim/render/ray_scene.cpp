@@ -129,15 +129,22 @@ RayScene::RayScene(const terrain::Terrain& terrain) : impl_(std::make_unique<Imp
   AttachGround(impl_->device, impl_->root, hf);
   impl_->SetGeom(kGroundGeomId, terrain::SurfaceId::kGround, -1);
   impl_->ground_triangles = 2LL * (hf.nx - 1) * (hf.ny - 1);
+  impl_->BuildGroundSlopes(hf);  // before the far field, whose seam takes the ground's normals
   if (!terrain.walls.triangles.empty()) {
     RTCGeometry g = NewTriangleGeometry(impl_->device, terrain.walls);
     const unsigned id = rtcAttachGeometry(impl_->root, g);
     rtcReleaseGeometry(g);
     impl_->SetGeom(id, terrain::SurfaceId::kWall, -1);
   }
+  if (!terrain.far_field.triangles.empty()) {
+    RTCGeometry g = NewTriangleGeometry(impl_->device, terrain.far_field);
+    impl_->far_field_geom = rtcAttachGeometry(impl_->root, g);
+    rtcReleaseGeometry(g);
+    impl_->SetGeom(impl_->far_field_geom, terrain::SurfaceId::kFarField, -1);
+    impl_->AttachFarField(terrain.far_field);
+  }
   impl_->AttachRocks(terrain);
   impl_->BuildRockNormals(terrain);
-  impl_->BuildGroundSlopes(hf);
   rtcCommitScene(impl_->root);
   impl_->ThrowOnError("build");
 }
@@ -202,6 +209,8 @@ void RayScene::Intersect16(const RayPacket16& rays, HitPacket16* hits, bool cohe
       s = impl_->RockNormal(rock, rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i]).normalized();
     } else if (root_id == kGroundGeomId) {
       s = impl_->GroundNormal(rays.ox[i] + t * rays.dx[i], rays.oy[i] + t * rays.dy[i]);
+    } else if (root_id == impl_->far_field_geom) {
+      s = impl_->FarFieldNormal(rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i]).normalized();
     }
     if (s.dot(n) < 0.0f) s = -s;  // on the side the ray came from, as n
     hits->t[i] = t;

@@ -1,7 +1,8 @@
 #pragma once
 // sim::RayScene: the ONLY owner of Embree (device, scenes, geometry) in regolith. DESIGN.md §4 sim/.
 // The heightfield is one Embree grid geometry, rock prototypes are scenes instanced directly under
-// the root (Debian's Embree supports one instance level), lab walls are a triangle mesh.
+// the root (Debian's Embree supports one instance level), lab walls and the far-field ring are
+// triangle meshes.
 // Rays go in and out as 16-wide SoA packets of plain floats so no Embree type leaks out.
 #include <Eigen/Geometry>
 #include <cstdint>
@@ -28,7 +29,8 @@ struct alignas(64) HitPacket16 {
   float nx[kPacketSize], ny[kPacketSize], nz[kPacketSize];  ///< unit geometric normal, world
   /// Unit smooth shading normal, world: ground from the bilinear vertex normals of the
   /// heightfield at the hit point, rocks from their vertex normals interpolated with the hit's
-  /// barycentrics (creases above 40° kept sharp), walls = the geometric normal.
+  /// barycentrics (creases above 40° kept sharp), the far field likewise from its own corner
+  /// normals, walls = the geometric normal.
   float sx[kPacketSize], sy[kPacketSize], sz[kPacketSize];
   int32_t rock[kPacketSize];                                ///< index in Terrain::rocks, -1 = none
   uint8_t semantic[kPacketSize];                            ///< terrain::SurfaceId, 0 = nothing

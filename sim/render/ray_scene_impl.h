@@ -28,6 +28,9 @@ struct RayScene::Impl {
   std::vector<int32_t> rock_prototype;              // rock index -> prototype index
   // Per prototype, per triangle corner (3·primID + k): the smooth object-space vertex normal.
   std::vector<std::vector<Eigen::Vector3f>> corner_normals;
+  // The far-field ring (world space, no instance): its geomID and per-corner smooth normals.
+  unsigned far_field_geom = RTC_INVALID_GEOMETRY_ID;
+  std::vector<Eigen::Vector3f> far_field_corners;
   // Heightfield slope (dz/dx, dz/dy) per vertex from central differences, interleaved, and the
   // grid it lives on; the ground's shading normal interpolates it bilinearly.
   std::vector<float> ground_slope;
@@ -55,10 +58,13 @@ struct RayScene::Impl {
   void AttachRocks(const terrain::Terrain& terrain);
   void BuildGroundSlopes(const terrain::Heightfield& hf);
   void BuildRockNormals(const terrain::Terrain& terrain);
+  void AttachFarField(const terrain::Mesh& ring);
   /// Smooth shading normal of the ground at world (x, y) (bilinear in the vertex slopes).
   Eigen::Vector3f GroundNormal(float x, float y) const;
   /// Smooth world-space normal (not unit) of a rock's triangle at barycentrics (u, v).
   Eigen::Vector3f RockNormal(int32_t rock, unsigned prim, float u, float v) const;
+  /// Smooth world-space normal (not unit) of a far-field triangle at barycentrics (u, v).
+  Eigen::Vector3f FarFieldNormal(unsigned prim, float u, float v) const;
 };
 
 }  // namespace regolith::sim

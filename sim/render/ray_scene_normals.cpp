@@ -54,6 +54,24 @@ void RayScene::Impl::BuildRockNormals(const terrain::Terrain& terrain) {
   for (const terrain::RockInstance& rock : terrain.rocks) rock_prototype.push_back(rock.prototype);
 }
 
+void RayScene::Impl::AttachFarField(const terrain::Mesh& ring) {
+  far_field_corners = CornerNormals(ring);
+  // The ring's first vertices are the tile's border loop (MakeFarField): there its normals are
+  // the ground's own, so that shading has no seam where the tile ends.
+  const size_t border = 4 * static_cast<size_t>(grid_nx - 1);
+  for (size_t t = 0; t < ring.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int v = ring.triangles[t][k];
+      if (static_cast<size_t>(v) < border)
+        far_field_corners[3 * t + k] = GroundNormal(ring.vertices[v].x(), ring.vertices[v].y());
+    }
+}
+
+Eigen::Vector3f RayScene::Impl::FarFieldNormal(unsigned prim, float u, float v) const {
+  const Eigen::Vector3f* c = far_field_corners.data() + 3 * static_cast<size_t>(prim);
+  return (1.0f - u - v) * c[0] + u * c[1] + v * c[2];
+}
+
 void RayScene::Impl::BuildGroundSlopes(const terrain::Heightfield& hf) {
   grid_nx = hf.nx;
   grid_ny = hf.ny;

@@ -66,6 +66,17 @@ float AlbedoAt(const terrain::Terrain& terrain, uint8_t semantic, int32_t rock, 
   }
 }
 
+constexpr float kFarStretchM = 10.0f;  // see Surface()
+
+/// 0 on the tile's edge, rising to 1 at kFarStretchM beyond it (Chebyshev distance).
+float FarFieldWeight(const terrain::Terrain& terrain, const Eigen::Vector3f& p) {
+  const terrain::Heightfield& h = terrain.height;
+  const float half = static_cast<float>(0.5 * h.SizeX());
+  const float cx = static_cast<float>(h.origin_x_m) + half, cy = static_cast<float>(h.origin_y_m) + half;
+  const float d = std::max(std::abs(p.x() - cx), std::abs(p.y() - cy)) - half;
+  return std::clamp(d / kFarStretchM, 0.0f, 1.0f);
+}
+
 /// The shading frame of one hit: the macro normal (smooth, or the facet's for flat shading), the
 /// normal the BRDF sees (macro + micro-relief bump on the ground) and the albedo.
 struct SurfacePoint {
@@ -90,10 +101,15 @@ SurfacePoint Surface(const ViewShading& sh, const RayPacket16& rays, const HitPa
   // Not stretched by foreshortening: that would also blur detail across the view, which stereo
   // matching needs, to remove what aliases only along it.
   const float cos_e = s.macro.dot(s.v);
-  const float footprint = hits.t[i] * footprint_per_depth / d_norm;
+  float footprint = hits.t[i] * footprint_per_depth / d_norm;
+  // The far field is seen at grazing angles: there the footprint stretches along the view as well
+  // (fading in over kFarStretchM beyond the tile, so the seam keeps the tile's detail), or the
+  // albedo's cells alias into moiré towards the horizon.
+  const bool far = hits.semantic[i] == static_cast<uint8_t>(terrain::SurfaceId::kFarField);
+  if (far) footprint *= 1.0f + FarFieldWeight(*sh.terrain, s.p) * (1.0f / std::max(cos_e, 0.05f) - 1.0f);
   s.albedo = AlbedoAt(*sh.terrain, hits.semantic[i], hits.rock[i], s.p, footprint);
-  if (hits.semantic[i] != static_cast<uint8_t>(terrain::SurfaceId::kGround) || sh.terrain->micro_relief.octaves() == 0)
-    return s;
+  const bool ground = far || hits.semantic[i] == static_cast<uint8_t>(terrain::SurfaceId::kGround);
+  if (!ground || sh.terrain->micro_relief.octaves() == 0) return s;
   const Eigen::Vector2f slope = sh.terrain->micro_relief.Slope(s.p.x(), s.p.y(), footprint);
   const float iz = 1.0f / s.macro.z();  // macro = (-gx, -gy, 1)/k: add the bump's slope to g
   s.n = Eigen::Vector3f(s.macro.x() * iz - slope.x(), s.macro.y() * iz - slope.y(), 1.0f).normalized();
@@ -131,7 +147,7 @@ void ShadePacket(const ViewShading& sh, const RayPacket16& rays, const HitPacket
     direct[i] = 0.0f;
     if (!px.valid[i]) continue;
     if (hits.semantic[i] == 0) {
-      radiance[i] = sh.sky_ambient * kInvPi;  // uniform sky of irradiance sky_ambient · E_sun
+      radiance[i] = SkyRadiance(sh.sky_ambient, sh.sky_horizon_ratio, Eigen::Vector3f(rays.dx[i], rays.dy[i], rays.dz[i]));
       continue;
     }
     const SurfacePoint s = Surface(sh, rays, hits, i, footprint_per_depth);
@@ -233,6 +249,12 @@ DistortedRayTable BuildDistortedRays(const PinholeCamera& cam, const std::vector
     table.xy_per_sample.push_back(std::move(xy));
   }
   return table;
+}
+
+float SkyRadiance(float sky_ambient, float horizon_ratio, const Eigen::Vector3f& d) {
+  const float mu = std::max(d.z() / d.norm(), 0.0f), k = horizon_ratio - 1.0f;
+  const float zenith = sky_ambient * kInvPi / (1.0f + k / 6.0f);
+  return zenith * (1.0f + k * (1.0f - mu) * (1.0f - mu));
 }
 
 RadianceView TraceView(const ViewShading& sh, const PinholeCamera& cam, const Eigen::Isometry3d& T_world_cam) {

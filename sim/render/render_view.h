@@ -38,6 +38,7 @@ struct ViewShading {
   Eigen::Vector3f sun_dir = Eigen::Vector3f::UnitZ();  ///< unit, towards the sun
   float sun_radius_rad = 0.0f;                ///< > 0: jittered shadow rays (soft shadows)
   float sky_ambient = 0.0f;                   ///< sky irradiance / sun's [-]
+  float sky_horizon_ratio = 1.0f;             ///< sky radiance at the horizon / zenith (SkyRadiance) [-]
   uint64_t jitter_key = 0;                    ///< seeds the sun-disc jitter
   /// Smooth normals, micro-relief bump and band-limited albedo (issue 12); false = Embree's
   /// facet normals and full-detail albedo, the look before (kept for A/B benches).
@@ -49,6 +50,11 @@ struct RadianceView {
   cv::Mat depth;     ///< CV_32FC1 z-depth [m], 0 = nothing hit
   cv::Mat semantic;  ///< CV_8UC1 terrain::SurfaceId, 0 = nothing
 };
+
+/// Radiance (L / E_sun) of the sky seen along world direction d (any length): the gradient
+/// L(μ) = L_z·(1 + (ρ − 1)(1 − μ)²) in μ = sin(elevation), clamped at the horizon, with
+/// L_z = sky_ambient / (π(1 + (ρ − 1)/6)) so that ∫ L μ dω over the sky stays sky_ambient.
+float SkyRadiance(float sky_ambient, float horizon_ratio, const Eigen::Vector3f& d);
 
 RadianceView TraceView(const ViewShading& shading, const PinholeCamera& camera,
                        const Eigen::Isometry3d& T_world_cam);

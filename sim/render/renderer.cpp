@@ -109,6 +109,7 @@ RenderedView StereoRenderer::TraceRadiance(const Eigen::Isometry3d& T_world_cam,
   sh.sun_dir = lighting.SunDirectionWorld().cast<float>();
   sh.sun_radius_rad = static_cast<float>(lighting.sun_angular_radius_rad);
   sh.sky_ambient = static_cast<float>(lighting.sky_ambient >= 0.0 ? lighting.sky_ambient : terrain_.config.sky_ambient);
+  sh.sky_horizon_ratio = static_cast<float>(terrain_.config.sky_horizon_ratio);
   sh.jitter_key = HashCombine(HashCombine(config_.seed, StreamId("sun_jitter")), noise_stream);
   sh.smooth_shading = config_.smooth_shading;
   RadianceView traced = TraceView(sh, state_->camera, T_world_cam);

@@ -1,0 +1,135 @@
+// The far field in the image (issue 14): looking across the tile's edge the ground goes on to the
+// horizon with no crack at the seam (depth continuous, no sky below the horizon), and the sky has
+// the documented gradient at the documented irradiance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "render_test_util.h"
+#include "sim/render/render_view.h"
+#include "sim/render/renderer.h"
+#include "terrain/terrain.h"
+
+namespace regolith::sim {
+namespace {
+
+constexpr uint8_t kGround = static_cast<uint8_t>(terrain::SurfaceId::kGround);
+constexpr uint8_t kFar = static_cast<uint8_t>(terrain::SurfaceId::kFarField);
+
+terrain::Terrain SmallEtna() {
+  terrain::TerrainConfig c = terrain::MakePresetConfig(terrain::Preset::kEtna, 11, 6.0);
+  c.resolution_m = 0.05;
+  c.rocks.enabled = false;  // a rock on the seam would hide it
+  c.far_field.extent_m = 800.0;
+  return terrain::Generate(c);
+}
+
+/// OpenCV camera at `p` looking along world +x (east), tilted down by tilt_deg.
+Eigen::Isometry3d LookEast(const Eigen::Vector3d& p, double tilt_deg) {
+  Eigen::Matrix3d level;
+  level.col(0) = -Eigen::Vector3d::UnitY();  // image right = south
+  level.col(1) = -Eigen::Vector3d::UnitZ();  // image down
+  level.col(2) = Eigen::Vector3d::UnitX();   // forward
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = level * Eigen::AngleAxisd(-tilt_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  T.translation() = p;
+  return T;
+}
+
+struct SeamView {
+  RenderedView view;
+  PinholeCamera cam;
+  Eigen::Isometry3d T_world_cam;
+};
+
+SeamView RenderAcrossTheSeam(const terrain::Terrain& t) {
+  StereoRigConfig rig = testing::SmallRig();
+  rig.fx = 200.0;
+  const StereoRenderer renderer(t, rig, testing::LinearConfig());
+  const Eigen::Vector3d p(0.0, 0.0, t.GroundHeight(0.0, 0.0) + 0.8);  // 3 m before the edge at x = 3
+  SeamView s{{}, rig.Camera(), LookEast(p, 12.0)};
+  s.view = renderer.TraceRadiance(s.T_world_cam, testing::Sun(135, 30), 0);
+  return s;
+}
+
+Eigen::Vector3d RayOf(const SeamView& s, int u, int v) {
+  return s.T_world_cam.linear() * Eigen::Vector3d((u - s.cam.cx) / s.cam.fx, (v - s.cam.cy) / s.cam.fy, 1.0);
+}
+
+TEST(FarFieldRender, TheGroundGoesOnToTheHorizonWithNoCrackAtTheSeam) {
+  const terrain::Terrain t = SmallEtna();
+  const SeamView s = RenderAcrossTheSeam(t);
+  int below_horizon = 0, seam_pairs = 0, far_pixels = 0;
+  for (int v = 0; v < s.cam.height; ++v) {
+    for (int u = 0; u < s.cam.width; ++u) {
+      const uint8_t id = s.view.semantic.at<uint8_t>(v, u);
+      far_pixels += id == kFar;
+      const Eigen::Vector3d d = RayOf(s, u, v);
+      if (d.z() / d.norm() < std::sin(-1.0 * M_PI / 180.0)) {
+        ++below_horizon;
+        ASSERT_NE(id, 0) << "pixel (" << u << ", " << v << ") looks 1 deg below the horizon and sees the sky";
+      }
+      if (v == 0) continue;
+      const uint8_t above = s.view.semantic.at<uint8_t>(v - 1, u);
+      if (!((id == kGround && above == kFar) || (id == kFar && above == kGround))) continue;
+      ++seam_pairs;
+      const float z0 = s.view.depth.at<float>(v, u), z1 = s.view.depth.at<float>(v - 1, u);
+      ASSERT_LT(std::abs(z1 - z0), 0.05f * std::min(z0, z1))
+          << "depth jumps across the seam at (" << u << ", " << v << "): " << z0 << " vs " << z1 << " m";
+    }
+  }
+  EXPECT_GT(below_horizon, s.cam.width * s.cam.height / 2);
+  EXPECT_GT(seam_pairs, s.cam.width / 2) << "the seam must cross the view";
+  EXPECT_GT(far_pixels, s.cam.width * s.cam.height / 10);
+}
+
+TEST(FarFieldRender, WithoutTheRingTheSameViewSeesTheEdgeOfTheWorld) {
+  terrain::Terrain t = SmallEtna();
+  t.far_field = terrain::Mesh{};
+  const SeamView s = RenderAcrossTheSeam(t);
+  int sky_below = 0;
+  for (int v = 0; v < s.cam.height; ++v)
+    for (int u = 0; u < s.cam.width; ++u) {
+      const Eigen::Vector3d d = RayOf(s, u, v);
+      sky_below += d.z() / d.norm() < -0.02 && s.view.semantic.at<uint8_t>(v, u) == 0;
+    }
+  EXPECT_GT(sky_below, s.cam.width * 10) << "the check above would not see a missing ring";
+}
+
+TEST(FarFieldRender, SkyPixelsCarryTheGradient) {
+  const terrain::Terrain t = SmallEtna();
+  ASSERT_GT(t.config.sky_horizon_ratio, 1.0);
+  const SeamView s = RenderAcrossTheSeam(t);
+  int sky = 0;
+  for (int v = 0; v < s.cam.height; ++v)
+    for (int u = 0; u < s.cam.width; ++u) {
+      if (s.view.semantic.at<uint8_t>(v, u) != 0) continue;
+      ++sky;
+      const float expected = SkyRadiance(static_cast<float>(t.config.sky_ambient),
+                                         static_cast<float>(t.config.sky_horizon_ratio), RayOf(s, u, v).cast<float>());
+      ASSERT_NEAR(s.view.image.at<float>(v, u), expected, 1e-6f) << "sky pixel (" << u << ", " << v << ")";
+    }
+  EXPECT_GT(sky, s.cam.width * 5);
+}
+
+TEST(SkyRadiance, HasTheHorizonRatioAndGivesAHorizontalSurfaceTheAmbientIrradiance) {
+  for (const float ratio : {1.0f, 2.5f, 0.5f}) {
+    const float ambient = 0.08f;
+    const float zenith = SkyRadiance(ambient, ratio, Eigen::Vector3f::UnitZ());
+    const float horizon = SkyRadiance(ambient, ratio, Eigen::Vector3f(1.0f, 2.0f, 0.0f));
+    EXPECT_NEAR(horizon / zenith, ratio, 1e-5f * ratio);
+    EXPECT_EQ(SkyRadiance(ambient, ratio, Eigen::Vector3f(1.0f, 0.0f, -0.5f)), horizon) << "below: the horizon's";
+    // E = ∫ L(μ) μ dω = 2π ∫₀¹ L(μ) μ dμ (midpoint rule).
+    const int n = 20000;
+    double e = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double mu = (i + 0.5) / n;
+      const Eigen::Vector3f d(static_cast<float>(std::sqrt(1.0 - mu * mu)), 0.0f, static_cast<float>(mu));
+      e += SkyRadiance(ambient, ratio, d) * mu / n;
+    }
+    EXPECT_NEAR(2.0 * M_PI * e, ambient, 1e-5) << "ratio " << ratio;
+  }
+}
+
+}  // namespace
+}  // namespace regolith::sim
