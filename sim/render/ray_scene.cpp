@@ -193,6 +193,7 @@ void RayScene::Intersect16(const RayPacket16& rays, HitPacket16* hits, bool cohe
       hits->t[i] = kInf;
       hits->semantic[i] = 0;
       hits->rock[i] = -1;
+      hits->far_prim[i] = -1;
       hits->nx[i] = hits->ny[i] = hits->sx[i] = hits->sy[i] = 0.0f;
       hits->nz[i] = hits->sz[i] = 1.0f;
       continue;
@@ -205,12 +206,16 @@ void RayScene::Intersect16(const RayPacket16& rays, HitPacket16* hits, bool cohe
     if (n.x() * rays.dx[i] + n.y() * rays.dy[i] + n.z() * rays.dz[i] > 0.0f) n = -n;
     const float t = rh.ray.tfar[i];
     Eigen::Vector3f s = n;
+    hits->far_prim[i] = -1;
     if (rock >= 0) {
       s = impl_->RockNormal(rock, rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i]).normalized();
     } else if (root_id == kGroundGeomId) {
       s = impl_->GroundNormal(rays.ox[i] + t * rays.dx[i], rays.oy[i] + t * rays.dy[i]);
     } else if (root_id == impl_->far_field_geom) {
       s = impl_->FarFieldNormal(rh.hit.primID[i], rh.hit.u[i], rh.hit.v[i]).normalized();
+      hits->far_prim[i] = static_cast<int32_t>(rh.hit.primID[i]);
+      hits->far_u[i] = rh.hit.u[i];
+      hits->far_v[i] = rh.hit.v[i];
     }
     if (s.dot(n) < 0.0f) s = -s;  // on the side the ray came from, as n
     hits->t[i] = t;

@@ -33,6 +33,9 @@ struct alignas(64) HitPacket16 {
   /// normals, walls = the geometric normal.
   float sx[kPacketSize], sy[kPacketSize], sz[kPacketSize];
   int32_t rock[kPacketSize];                                ///< index in Terrain::rocks, -1 = none
+  /// Triangle and Embree barycentrics (p = (1-u-v)·v0 + u·v1 + v·v2) of far-field hits only.
+  int32_t far_prim[kPacketSize];                            ///< far-field triangle, -1 = not the far field
+  float far_u[kPacketSize], far_v[kPacketSize];
   uint8_t semantic[kPacketSize];                            ///< terrain::SurfaceId, 0 = nothing
 };
 

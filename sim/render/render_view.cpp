@@ -166,6 +166,10 @@ void ShadePacket(const ViewShading& sh, const RayPacket16& rays, const HitPacket
       radiance[i] += direct[i] * sh.sun_map->At(s.p.x(), s.p.y());
       continue;
     }
+    if (sh.sun_map && hits.far_prim[i] >= 0) {
+      radiance[i] += direct[i] * sh.sun_map->AtFarField(hits.far_prim[i], hits.far_u[i], hits.far_v[i]);
+      continue;
+    }
     Eigen::Vector3f ld = l;
     if (sh.sun_radius_rad > 0.0f) {
       const uint64_t h = HashCombine(sh.jitter_key, (static_cast<uint64_t>(px.v[i]) << 32 | px.u[i]) * 64 + sample);

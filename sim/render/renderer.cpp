@@ -61,7 +61,8 @@ std::shared_ptr<const SunVisibilityMap> SunMapFor(const RayScene& scene, const t
     }
   }
   auto map = std::make_shared<const SunVisibilityMap>(scene, terrain.height, lighting.SunDirectionWorld().cast<float>(),
-                                                      static_cast<float>(lighting.sun_angular_radius_rad), samples);
+                                                      static_cast<float>(lighting.sun_angular_radius_rad), samples,
+                                                      &terrain.far_field);
   std::lock_guard<std::mutex> lock(*mutex);
   cache->insert(cache->begin(), {key, map});
   if (cache->size() > capacity) cache->pop_back();

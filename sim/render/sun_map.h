@@ -1,7 +1,8 @@
 #pragma once
 // Sun visibility precomputed on the heightfield vertices, once per sun direction. The scene is
 // static and the sun moves only between passes, so ground pixels look up their shadow (bilinear)
-// instead of casting a shadow ray per pixel per frame. Rocks and walls still cast exact rays.
+// instead of casting a shadow ray per pixel per frame. The far-field ring gets the same, on its
+// vertices, interpolated over its triangles. Rocks and walls still cast exact rays.
 #include <Eigen/Core>
 
 #include <cstdint>
@@ -9,6 +10,7 @@
 
 #include "sim/render/ray_scene.h"
 #include "terrain/heightfield.h"
+#include "terrain/mesh.h"
 
 namespace regolith::sim {
 
@@ -19,8 +21,9 @@ class SunVisibilityMap {
  public:
   /// Casts one occlusion ray per vertex (samples > 1 jittered rays over the disc of the given
   /// angular radius for soft shadows). The grid is the heightfield's.
+  /// far_field (may be null or empty; must outlive the map): its vertices get a value too.
   SunVisibilityMap(const RayScene& scene, const terrain::Heightfield& height, const Eigen::Vector3f& sun_dir,
-                   float angular_radius_rad, int samples);
+                   float angular_radius_rad, int samples, const terrain::Mesh* far_field = nullptr);
   /// Fraction of the sun visible at world (x, y) on the ground, bilinear between vertices.
   float At(float x, float y) const {
     const float u = std::min(std::max((x - origin_x_) * inv_res_, 0.0f), max_u_);
@@ -32,6 +35,11 @@ class SunVisibilityMap {
     const float bottom = p[nx_] + fx * (p[nx_ + 1] - p[nx_]);
     return (top + fy * (bottom - top)) * (1.0f / 255.0f);
   }
+  /// Fraction of the sun visible on far-field triangle `prim` at Embree barycentrics (u, v).
+  float AtFarField(int prim, float u, float v) const {
+    const Eigen::Vector3i& f = far_field_->triangles[prim];
+    return ((1.0f - u - v) * far_vis_[f[0]] + u * far_vis_[f[1]] + v * far_vis_[f[2]]) * (1.0f / 255.0f);
+  }
   const Eigen::Vector3f& sun_dir() const { return sun_dir_; }
   int64_t rays_cast() const { return rays_cast_; }
 
@@ -40,6 +48,8 @@ class SunVisibilityMap {
   float origin_x_, origin_y_, inv_res_, max_u_, max_v_;
   Eigen::Vector3f sun_dir_;
   std::vector<uint8_t> vis_;
+  const terrain::Mesh* far_field_ = nullptr;
+  std::vector<uint8_t> far_vis_;  ///< per far-field vertex
   int64_t rays_cast_ = 0;
 };
 

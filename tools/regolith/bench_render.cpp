@@ -58,35 +58,28 @@ int64_t CastBarePair(const sim::RayScene& scene, const sim::StereoRigConfig& rig
 }
 
 struct Timing {
-  double bare_s = 0.0, map_s = 0.0, rays_s = 0.0, flat_s = 0.0;  // summed wall time over the frames
+  double bare_s = 0.0;                ///< bare Embree, summed wall time over the frames
+  std::vector<double> renderer_s;     ///< per renderer, in the order given
 };
 
-/// Frames interleave the four variants, so load from other processes hits all of them alike.
-/// flat_renderer: the sun-map renderer with facet shading (RenderConfig::smooth_shading off).
-Timing TimeInterleaved(const sim::RayScene& scene, const sim::StereoRenderer& map_renderer,
-                       const sim::StereoRenderer& ray_renderer, const sim::StereoRenderer& flat_renderer,
-                       const sim::Lighting& sun,
-                       const std::vector<Eigen::Isometry3d>& poses, int64_t* lit) {
-  const sim::StereoRigConfig& rig = map_renderer.rig();
+/// Frames interleave bare Embree and every renderer, so load from other processes hits all alike.
+Timing TimeInterleaved(const sim::RayScene& scene, const std::vector<const sim::StereoRenderer*>& renderers,
+                       const sim::Lighting& sun, const std::vector<Eigen::Isometry3d>& poses, int64_t* lit) {
+  const sim::StereoRigConfig& rig = renderers.front()->rig();
   const Eigen::Vector3f l = sun.SunDirectionWorld().cast<float>();
   CastBarePair(scene, rig, l, poses[0]);  // warm-up of every path
-  map_renderer.Render(poses[0], sun, 0);
-  ray_renderer.Render(poses[0], sun, 0);
-  flat_renderer.Render(poses[0], sun, 0);
+  for (const sim::StereoRenderer* r : renderers) r->Render(poses[0], sun, 0);
   Timing t;
+  t.renderer_s.assign(renderers.size(), 0.0);
   for (size_t i = 0; i < poses.size(); ++i) {
-    const auto t0 = Clock::now();
+    auto t0 = Clock::now();
     *lit += CastBarePair(scene, rig, l, poses[i]);
-    const auto t1 = Clock::now();
-    map_renderer.Render(poses[i], sun, static_cast<int64_t>(i));
-    const auto t2 = Clock::now();
-    ray_renderer.Render(poses[i], sun, static_cast<int64_t>(i));
-    const auto t3 = Clock::now();
-    flat_renderer.Render(poses[i], sun, static_cast<int64_t>(i));
-    t.flat_s += Seconds(t3, Clock::now());
-    t.bare_s += Seconds(t0, t1);
-    t.map_s += Seconds(t1, t2);
-    t.rays_s += Seconds(t2, t3);
+    t.bare_s += Seconds(t0, Clock::now());
+    for (size_t k = 0; k < renderers.size(); ++k) {
+      t0 = Clock::now();
+      renderers[k]->Render(poses[i], sun, static_cast<int64_t>(i));
+      t.renderer_s[k] += Seconds(t0, Clock::now());
+    }
   }
   return t;
 }
@@ -116,11 +109,17 @@ int Run(const BenchArgs& a) {
   const sim::StereoRenderer map_renderer(t, rig, Config(a, sim::ShadowMode::kSunMap));
   const sim::StereoRenderer ray_renderer(t, rig, Config(a, sim::ShadowMode::kRays));
   const sim::StereoRenderer flat_renderer(t, rig, Config(a, sim::ShadowMode::kSunMap, false));
+  terrain::Terrain no_ring = t;  // the scene before the far field (issue 14): the tile ends in view
+  no_ring.far_field = terrain::Mesh{};
+  const sim::StereoRenderer no_ring_renderer(no_ring, rig, Config(a, sim::ShadowMode::kSunMap));
   const auto m0 = Clock::now();
   map_renderer.PrepareLighting(sun);
   const double sun_map_s = Seconds(m0, Clock::now());
   int64_t lit = 0;
-  const Timing tm = TimeInterleaved(scene, map_renderer, ray_renderer, flat_renderer, sun, poses, &lit);
+  const Timing tm = TimeInterleaved(scene, {&map_renderer, &ray_renderer, &flat_renderer, &no_ring_renderer}, sun,
+                                    poses, &lit);
+  const double map_s = tm.renderer_s[0], rays_s = tm.renderer_s[1], flat_s = tm.renderer_s[2],
+               no_ring_s = tm.renderer_s[3];
   const double n = a.frames, pixels = 2.0 * rig.width * rig.height * n;
   std::cout << "preset: " << a.preset << "\nframes: " << a.frames << "\nimage: " << rig.width << "x" << rig.height
             << "\nspp: " << a.spp << "\nground_triangles: " << scene.ground_triangles()
@@ -128,14 +127,17 @@ int Run(const BenchArgs& a) {
             << "\nbvh_build_s: " << bvh_s << "\nsun_map_build_s: " << sun_map_s
             << "\nbare_embree_pairs_per_s: " << n / tm.bare_s
             << "\nbare_embree_mrays_per_s: " << (pixels + lit) / tm.bare_s * 1e-6
-            << "\nstereo_pairs_per_s: " << n / tm.map_s
-            << "\nratio_vs_bare_embree: " << tm.bare_s / tm.map_s
-            << "\nstereo_pairs_per_s_incl_one_sun_map: " << n / (tm.map_s + sun_map_s)
-            << "\nflat_shading_pairs_per_s: " << n / tm.flat_s
-            << "\nflat_shading_ratio_vs_bare_embree: " << tm.bare_s / tm.flat_s
-            << "\nsmooth_vs_flat_shading_time_ratio: " << tm.map_s / tm.flat_s
-            << "\nexact_shadow_rays_pairs_per_s: " << n / tm.rays_s
-            << "\nexact_shadow_rays_ratio_vs_bare_embree: " << tm.bare_s / tm.rays_s
+            << "\nstereo_pairs_per_s: " << n / map_s
+            << "\nratio_vs_bare_embree: " << tm.bare_s / map_s
+            << "\nstereo_pairs_per_s_incl_one_sun_map: " << n / (map_s + sun_map_s)
+            << "\nflat_shading_pairs_per_s: " << n / flat_s
+            << "\nflat_shading_ratio_vs_bare_embree: " << tm.bare_s / flat_s
+            << "\nsmooth_vs_flat_shading_time_ratio: " << map_s / flat_s
+            << "\nexact_shadow_rays_pairs_per_s: " << n / rays_s
+            << "\nexact_shadow_rays_ratio_vs_bare_embree: " << tm.bare_s / rays_s
+            << "\nfar_field_triangles: " << t.far_field.triangles.size()
+            << "\nno_far_field_pairs_per_s: " << n / no_ring_s
+            << "\nfar_field_vs_none_time_ratio: " << map_s / no_ring_s
             << "\nlit_fraction: " << lit / pixels << "\nalbedo_ns_per_call_1_thread: " << AlbedoNsPerCall(t) << "\n";
   return 0;
 }

@@ -112,6 +112,33 @@ TEST(FarFieldRender, SkyPixelsCarryTheGradient) {
   EXPECT_GT(sky, s.cam.width * 5);
 }
 
+TEST(FarFieldRender, TheSunMapOnTheRingsVerticesShadesLikeExactShadowRays) {
+  const terrain::Terrain t = SmallEtna();
+  StereoRigConfig rig = testing::SmallRig();
+  rig.fx = 200.0;
+  RenderConfig map_config = testing::LinearConfig(), ray_config = testing::LinearConfig();
+  ray_config.shadows = ShadowMode::kRays;
+  const StereoRenderer map_renderer(t, rig, map_config), ray_renderer(t, rig, ray_config);
+  const Eigen::Isometry3d T = LookEast(Eigen::Vector3d(0.0, 0.0, t.GroundHeight(0.0, 0.0) + 0.8), 5.0);
+  const Lighting low_sun = testing::Sun(80, 6, 0.0);  // low, ahead: the hills cast shadows; no sky light, so shadow is 0
+  const RenderedView map = map_renderer.TraceRadiance(T, low_sun, 0), rays = ray_renderer.TraceRadiance(T, low_sun, 0);
+  double diff = 0.0, sum = 0.0;
+  int far = 0, shadowed = 0;
+  for (int v = 0; v < rig.height; ++v)
+    for (int u = 0; u < rig.width; ++u) {
+      if (map.semantic.at<uint8_t>(v, u) != kFar) continue;
+      const float a = map.image.at<float>(v, u), b = rays.image.at<float>(v, u);
+      diff += std::abs(a - b);
+      sum += b;
+      ++far;
+      shadowed += b == 0.0f;
+    }
+  ASSERT_GT(far, rig.width * rig.height / 5);
+  EXPECT_GT(shadowed, far / 10) << "the low sun should leave parts of the ring in shadow";
+  // Measured 0.044 (the sun map at 3 % of the distance); 0.32 with the ring always lit.
+  EXPECT_LT(diff / sum, 0.1) << "the ring's vertex sun map disagrees with exact shadow rays";
+}
+
 TEST(SkyRadiance, HasTheHorizonRatioAndGivesAHorizontalSurfaceTheAmbientIrradiance) {
   for (const float ratio : {1.0f, 2.5f, 0.5f}) {
     const float ambient = 0.08f;
