@@ -126,6 +126,7 @@ RayScene::RayScene(const terrain::Terrain& terrain) : impl_(std::make_unique<Imp
   if (!impl_->device) throw std::runtime_error("RayScene: rtcNewDevice failed");
   rtcSetDeviceErrorFunction(impl_->device, OnEmbreeError, &impl_->errors);
   impl_->root = rtcNewScene(impl_->device);
+  rtcSetSceneFlags(impl_->root, RTC_SCENE_FLAG_ROBUST);  // watertight: no ray slips between two grid cells
   AttachGround(impl_->device, impl_->root, hf);
   impl_->SetGeom(kGroundGeomId, terrain::SurfaceId::kGround, -1);
   impl_->ground_triangles = 2LL * (hf.nx - 1) * (hf.ny - 1);
