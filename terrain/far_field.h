@@ -31,7 +31,7 @@ struct FarFieldConfig {
   void VisitFields(V& v) {
     using config::Bound;
     v.Flag("enabled", enabled, "render a low-resolution terrain ring beyond the tile, out to the horizon");
-    v.Num("extent_m", extent_m, "m", Bound::Positive(), "half side of the square the ring fills (> half the tile size)");
+    v.Num("extent_m", extent_m, "m", Bound::OpenClosed(0.0, 1e5), "half side of the square the ring fills (> half the tile size, <= 100 km)");
     v.Num("growth", growth, "-", Bound::Closed(1.005, 1.5), "ratio of successive ring loop half-extents (cell size / distance)");
     v.Num("hill_relief_m", hill_relief_m, "m", Bound::NonNegative(), "standard deviation of the far hills");
     v.Num("hill_wavelength_m", hill_wavelength_m, "m", Bound::Positive(), "wavelength of the coarsest hill octave");

@@ -28,6 +28,7 @@ struct RenderArgs {
   std::string shadows = "map";
   bool flat_shading = false;
   bool ideal_optics = false;
+  bool no_horizon = false;
   std::string out;
 };
 
@@ -56,6 +57,10 @@ int Run(const RenderArgs& a) {
   config.shadows = a.shadows == "map" ? sim::ShadowMode::kSunMap : sim::ShadowMode::kRays;
   if (!config.IsValid(&why)) throw std::invalid_argument(why);
   terrain::TerrainConfig tc = terrain::MakePresetConfig(terrain::ParsePreset(a.preset), a.seed, a.size_m);
+  if (a.no_horizon) {  // the world before issue 14's horizon: the tile ends in view, a uniform sky
+    tc.far_field.enabled = false;
+    tc.sky_horizon_ratio = 1.0;
+  }
   if (!tc.IsValid(&why)) throw std::invalid_argument(why);
   // Written as !(... <= ...) so that NaN fails too (every comparison with NaN is false).
   if (!std::isfinite(a.yaw_deg)) throw std::invalid_argument("--yaw must be finite, got " + std::to_string(a.yaw_deg));
@@ -99,6 +104,7 @@ const regolith::tools::CommandRegistrar kRender{
           ->capture_default_str();
       sub.add_flag("--flat-shading", a->flat_shading, "facet normals, no micro-relief, full albedo detail (the look before issue 12)");
       sub.add_flag("--ideal-optics", a->ideal_optics, "no lens PSF, no vignetting (the sensor before issue 14)");
+      sub.add_flag("--no-horizon", a->no_horizon, "no far-field ring, a uniform sky (the world before issue 14's horizon)");
       sub.add_option("--out", a->out, "output folder")->required();
       return [a] { return Run(*a); };
     }};

@@ -23,6 +23,7 @@ struct HorizonCase {
   std::string scenario;
   bool quick;
 };
+void PrintTo(const HorizonCase& c, std::ostream* os) { *os << c.scenario << (c.quick ? " --quick" : ""); }
 
 /// Pixels of one view whose ray points more than 1° below the horizon and hits nothing.
 int SkyBelowTheHorizon(const sim::RenderedView& view, const sim::PinholeCamera& cam, const Eigen::Isometry3d& T_world_cam) {
