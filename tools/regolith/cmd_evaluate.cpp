@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 
 #include "scenarios/evaluate.h"
@@ -42,6 +43,14 @@ void WriteAligned(const EvaluateArgs& a) {
   slam::io::WriteTum(a.out + "/groundtruth.tum", truth);
 }
 
+/// A number, or "n/a" where the metric had nothing to measure (NaN is written as JSON null).
+std::string Cell(const nlohmann::json& v) {
+  if (!v.is_number()) return "n/a";
+  std::ostringstream s;
+  s << v.get<double>();
+  return s.str();
+}
+
 void WriteMarkdown(const nlohmann::json& r, const std::string& out) {
   std::ofstream md(out + "/report.md");
   md << "# regolith evaluate\n\nTrajectory `" << r["trajectory"].get<std::string>() << "` (" << r["format"].get<std::string>()
@@ -51,7 +60,10 @@ void WriteMarkdown(const nlohmann::json& r, const std::string& out) {
      << "| RPE 1 m [m] / [°] | " << r["rpe_1m"]["translation_rmse_m"].get<double>() << " / "
      << r["rpe_1m"]["rotation_rmse_deg"].get<double>() << " |\n"
      << "| RPE 5 m [m] / [°] | " << r["rpe_5m"]["translation_rmse_m"].get<double>() << " / "
-     << r["rpe_5m"]["rotation_rmse_deg"].get<double>() << " |\n";
+     << r["rpe_5m"]["rotation_rmse_deg"].get<double>() << " |\n"
+     << "| drift over 10 m [%] / yaw [°/m] | " << Cell(r["drift_10m"]["translation_percent"]) << " / "
+     << Cell(r["drift_10m"]["yaw_deg_per_m"]) << " |\n"
+     << "| roll/pitch RMSE [°] | " << Cell(r["roll_pitch_rmse_deg"]) << " |\n";
   if (r.contains("loops")) {
     const auto& l = r["loops"];
     md << "| loops reported / correct / false | " << l["loops"] << " / " << l["correct"] << " / " << l["false_constraints"]
