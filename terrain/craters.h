@@ -29,4 +29,12 @@ std::vector<Crater> SampleCraters(const CraterConfig& config, double x0, double 
 /// summation order per cell fixed by the crater order, so the result is thread-independent.
 void ApplyCraters(const std::vector<Crater>& craters, const CraterConfig& config, Heightfield* height);
 
+/// Craters on the far-field ring (far_field.h) beyond the square tile `tile`: the tile's own
+/// craters where their ejecta reach past its edge, and a population of the ring's own (seeded
+/// from `seed`) wherever the ring's cells (growth − 1 times the distance) resolve a crater by four
+/// cells or more, kept clear of the tile by their ejecta reach, so the seam stays continuous. The
+/// ring's border loop (the tile's own vertices) is left as it is.
+void ApplyCratersToFarField(const std::vector<Crater>& tile_craters, const CraterConfig& config,
+                            const Heightfield& tile, double growth, uint64_t seed, Mesh* ring);
+
 }  // namespace regolith::terrain

@@ -111,6 +111,7 @@ Terrain Generate(const TerrainConfig& config) {
   }
   if (config.wall_height_m > 0.0) t.walls = MakeWalls(t.height, config.wall_height_m);
   t.far_field = MakeFarField(t.height, fbm, config.far_field, config.seed);  // after the craters: it meets the final border
+  ApplyCratersToFarField(t.craters, config.craters, t.height, config.far_field.growth, config.seed, &t.far_field);
   t.albedo = AlbedoField(config.albedo, noise::Mix64(config.seed ^ StreamId("albedo")));
   return t;
 }

@@ -7,6 +7,7 @@
 #include <map>
 #include <utility>
 
+#include "terrain/craters.h"
 #include "terrain/far_field.h"
 #include "terrain/terrain.h"
 
@@ -158,6 +159,50 @@ TEST(FarField, ContinuesTheTilesOwnRelief) {
   // What differs: about 0.1 m of slope and the octaves finer than the ring's cells.
   EXPECT_LT(max_step, 0.4 * c.relief_m) << "the ring must continue the tile's fBm, not start a new one";
   EXPECT_LT(sum_step / near, 0.1 * c.relief_m) << "the ring must continue the tile's fBm, not start a new one";
+}
+
+TEST(FarField, ATileCraterAcrossTheEdgeGoesOnIntoTheRing) {
+  Heightfield tile = WavyTile();
+  std::fill(tile.z.begin(), tile.z.end(), 0.0f);
+  CraterConfig config;
+  config.enabled = true;
+  config.min_diameter_m = 0.1;
+  config.max_diameter_m = 0.2;  // the ring's own population is below its resolution: only this one
+  Crater crater;
+  crater.center = Eigen::Vector2d(3.0, 0.5);  // on the tile's east edge
+  crater.diameter_m = 2.0;
+  crater.freshness = 0.6;
+  ApplyCraters({crater}, config, &tile);
+  const FarFieldConfig ring_config = Ring(100.0, 0.0, 0.0);
+  Mesh ring = MakeFarField(tile, NoRelief(), ring_config, 7);
+  ApplyCratersToFarField({crater}, config, tile, ring_config.growth, 7, &ring);
+  double deepest = 0.0;
+  int inside = 0;
+  for (size_t v = 4 * (tile.nx - 1); v < ring.vertices.size(); ++v) {
+    const Eigen::Vector3f& p = ring.vertices[v];
+    const double x = (p.head<2>().cast<double>() - crater.center).norm() / 1.0;
+    const double expected = x < kEjectaExtentRadii ? 0.6 * 2.0 * CraterProfile(x, config.depth_ratio, config.rim_ratio) : 0.0;
+    ASSERT_NEAR(p.z(), expected, 1e-5) << "ring vertex at " << p.transpose();
+    deepest = std::min(deepest, static_cast<double>(p.z()));
+    inside += x < 1.0;
+  }
+  EXPECT_GT(inside, 5);
+  EXPECT_LT(deepest, -0.1) << "the crater's bowl must reach the ring";
+}
+
+TEST(FarField, TheLunarRingHasCratersOfItsOwn) {
+  TerrainConfig c = MakePresetConfig(Preset::kLunar, 9, 10.0);
+  c.resolution_m = 0.05;
+  c.rocks.enabled = false;
+  c.relief_m = 0.0;  // the craters alone
+  c.far_field.hill_relief_m = 0.0;
+  c.far_field.planet_radius_m = 0.0;
+  c.far_field.extent_m = 400.0;
+  const Terrain t = Generate(c);
+  double deepest = 0.0;
+  for (const Eigen::Vector3f& p : t.far_field.vertices)
+    if (BeyondTile(p) > 30.0) deepest = std::min(deepest, static_cast<double>(p.z()));  // beyond any tile ejecta
+  EXPECT_LT(deepest, -0.1) << "the ring beyond the tile must have craters of its own";
 }
 
 TEST(FarField, AnExtentInsideTheTileIsRefusedNamingTheField) {
