@@ -51,6 +51,12 @@ std::string Cell(const nlohmann::json& v) {
   return s.str();
 }
 
+/// "translation / yaw", or "n/a / n/a" when no pose pair was 10 m of path apart.
+std::string DriftCells(const nlohmann::json& drift) {
+  if (drift["count"].get<int>() == 0) return "n/a / n/a (path shorter than 10 m)";
+  return Cell(drift["translation_percent"]) + " / " + Cell(drift["yaw_deg_per_m"]);
+}
+
 void WriteMarkdown(const nlohmann::json& r, const std::string& out) {
   std::ofstream md(out + "/report.md");
   md << "# regolith evaluate\n\nTrajectory `" << r["trajectory"].get<std::string>() << "` (" << r["format"].get<std::string>()
@@ -61,8 +67,7 @@ void WriteMarkdown(const nlohmann::json& r, const std::string& out) {
      << r["rpe_1m"]["rotation_rmse_deg"].get<double>() << " |\n"
      << "| RPE 5 m [m] / [°] | " << r["rpe_5m"]["translation_rmse_m"].get<double>() << " / "
      << r["rpe_5m"]["rotation_rmse_deg"].get<double>() << " |\n"
-     << "| drift over 10 m [%] / yaw [°/m] | " << Cell(r["drift_10m"]["translation_percent"]) << " / "
-     << Cell(r["drift_10m"]["yaw_deg_per_m"]) << " |\n"
+     << "| drift over 10 m [%] / yaw [°/m] | " << DriftCells(r["drift_10m"]) << " |\n"
      << "| roll/pitch RMSE [°] | " << Cell(r["roll_pitch_rmse_deg"]) << " |\n";
   if (r.contains("loops")) {
     const auto& l = r["loops"];
