@@ -25,16 +25,22 @@ struct HorizonCase {
 };
 void PrintTo(const HorizonCase& c, std::ostream* os) { *os << c.scenario << (c.quick ? " --quick" : ""); }
 
-/// Pixels of one view whose ray points more than 1° below the horizon and hits nothing.
-int SkyBelowTheHorizon(const sim::RenderedView& view, const sim::PinholeCamera& cam, const Eigen::Isometry3d& T_world_cam) {
+struct BelowTheHorizon {
+  int pixels = 0;  ///< pixels whose ray points more than 1° below the horizon
+  int sky = 0;     ///< of those, the ones that hit nothing
+};
+
+BelowTheHorizon CountBelowTheHorizon(const sim::RenderedView& view, const sim::PinholeCamera& cam,
+                                     const Eigen::Isometry3d& T_world_cam) {
   const double limit = std::sin(-1.0 * M_PI / 180.0);
-  int n = 0;
+  BelowTheHorizon n;
   for (int v = 0; v < cam.height; ++v)
     for (int u = 0; u < cam.width; ++u) {
-      if (view.semantic.at<uint8_t>(v, u) != 0) continue;
       const Eigen::Vector2d xy = cam.Undistort(Eigen::Vector2d((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy));
       const Eigen::Vector3d d = T_world_cam.linear() * Eigen::Vector3d(xy.x(), xy.y(), 1.0);
-      n += d.z() / d.norm() < limit;
+      if (d.z() / d.norm() >= limit) continue;
+      ++n.pixels;
+      n.sky += view.semantic.at<uint8_t>(v, u) == 0;
     }
   return n;
 }
@@ -48,17 +54,16 @@ TEST_P(Horizon, NoViewAlongThePathShowsTheEdgeOfTheWorld) {
   const sim::Trajectory trajectory(ScenarioPath(s), terrain.height);
   const sim::StereoRenderer renderer(terrain, s.rig, s.render);
   const sim::PinholeCamera cam = s.rig.Camera();
-  int looked_down = 0;
   for (int k = 0; k < kPoses; ++k) {
     const int64_t t_ns = trajectory.duration_ns() * k / (kPoses - 1);
     const Eigen::Isometry3d T_world_left = trajectory.At(t_ns).T_world_body * s.rig.T_body_left();
     const sim::RenderedView view = renderer.TraceRadiance(T_world_left, s.LightingAt(t_ns * 1e-9), k);
-    ASSERT_EQ(SkyBelowTheHorizon(view, cam, T_world_left), 0)
+    const BelowTheHorizon below = CountBelowTheHorizon(view, cam, T_world_left);
+    ASSERT_GT(below.pixels, cam.width * cam.height / 4) << c.scenario << ": the camera must look at the ground";
+    ASSERT_EQ(below.sky, 0)
         << c.scenario << (c.quick ? " (quick)" : "") << " at t = " << t_ns * 1e-9 << " s, body at "
         << trajectory.At(t_ns).T_world_body.translation().transpose() << ": the edge of the world is in view";
-    ++looked_down;
   }
-  EXPECT_EQ(looked_down, kPoses);
 }
 
 std::vector<HorizonCase> Cases() {
