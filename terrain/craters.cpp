@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "terrain/far_field.h"
 #include "terrain/random.h"
 
 namespace regolith::terrain {
@@ -95,15 +96,6 @@ void ApplyCraters(const std::vector<Crater>& craters, const CraterConfig& config
   });
 }
 
-namespace {
-
-/// Chebyshev distance of (x, y) beyond the square of half-side `half` centred on (cx, cy) [m].
-double Beyond(double x, double y, double cx, double cy, double half) {
-  return std::max(std::abs(x - cx), std::abs(y - cy)) - half;
-}
-
-}  // namespace
-
 void ApplyCratersToFarField(const std::vector<Crater>& tile_craters, const CraterConfig& config,
                             const Heightfield& tile, double growth, uint64_t seed, Mesh* ring) {
   if (!config.enabled || ring->vertices.empty()) return;
@@ -111,24 +103,23 @@ void ApplyCratersToFarField(const std::vector<Crater>& tile_craters, const Crate
   const double cell_per_m = growth - 1.0;  // a ring cell is about (growth - 1) · its half-extent
   std::vector<Crater> craters;
   for (const Crater& c : tile_craters)  // those whose ejecta reach past the tile's edge
-    if (Beyond(c.center.x(), c.center.y(), cx, cy, half) > -kEjectaExtentRadii * 0.5 * c.diameter_m) craters.push_back(c);
+    if (tile.DistanceBeyond(c.center.x(), c.center.y()) > -kEjectaExtentRadii * 0.5 * c.diameter_m) craters.push_back(c);
   // The ring's own, out to where even the largest crater spans fewer than four cells.
   CraterConfig own = config;
   own.min_diameter_m = std::max(config.min_diameter_m, 4.0 * cell_per_m * half);
   if (own.min_diameter_m < own.max_diameter_m) {
     double reach_half = config.max_diameter_m / (4.0 * cell_per_m) + kEjectaExtentRadii * 0.5 * config.max_diameter_m;
     double extent = 0.0;
-    for (const Eigen::Vector3f& p : ring->vertices) extent = std::max(extent, Beyond(p.x(), p.y(), cx, cy, 0.0));
+    for (const Eigen::Vector3f& p : ring->vertices) extent = std::max(extent, tile.DistanceBeyond(p.x(), p.y()) + half);
     reach_half = std::min(std::max(reach_half, half), extent);
     for (const Crater& c : SampleCraters(own, cx - reach_half, cy - reach_half, cx + reach_half, cy + reach_half,
                                          noise::Mix64(seed ^ StreamId("far_field.craters")))) {
-      const double beyond = Beyond(c.center.x(), c.center.y(), cx, cy, half);
+      const double beyond = tile.DistanceBeyond(c.center.x(), c.center.y());
       const double resolved = 4.0 * cell_per_m * (beyond + half);
       if (beyond > kEjectaExtentRadii * 0.5 * c.diameter_m && c.diameter_m >= resolved) craters.push_back(c);
     }
   }
-  const size_t border = 4 * static_cast<size_t>(tile.nx - 1);  // the tile's own loop comes first
-  tbb::parallel_for(border, ring->vertices.size(), [&](size_t v) {
+  tbb::parallel_for(FarFieldBorderVertices(tile), ring->vertices.size(), [&](size_t v) {
     Eigen::Vector3f& p = ring->vertices[v];
     double dz = 0.0;
     for (const Crater& c : craters) {  // in list order: the sum does not depend on anything else

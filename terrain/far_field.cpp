@@ -59,7 +59,6 @@ int ResolvedOctaves(double wavelength, double cell_m, int max_octaves) {
 
 struct RingHeight {
   FbmRelief relief, hills;
-  int hill_octaves_max = kHillOctaves;
   double fade_m = 1.0, inv_two_r = 0.0;
   double At(double x, double y, double d_m, double cell_m) const {
     const auto fbm = [&](const FbmRelief& f, int max_octaves) {
@@ -69,7 +68,7 @@ struct RingHeight {
              noise::Fbm2(static_cast<float>(x), static_cast<float>(y), f.wavelength_m, octaves, f.gain, f.seed);
     };
     const double u = std::min(d_m / fade_m, 1.0), w = u * u * (3.0 - 2.0 * u);  // smoothstep
-    return fbm(relief, relief.grid_octaves) + w * fbm(hills, hill_octaves_max) - (x * x + y * y) * inv_two_r;
+    return fbm(relief, relief.grid_octaves) + w * fbm(hills, kHillOctaves) - (x * x + y * y) * inv_two_r;
   }
 };
 

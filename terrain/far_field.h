@@ -9,6 +9,7 @@
 // every side, so cells are about square. Consecutive loops are zipped by perimeter parameter
 // (every loop has a vertex on each corner), so the ring shares the tile's border edges and no
 // crack can open at the seam.
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -27,6 +28,8 @@ struct FarFieldConfig {
   double hill_wavelength_m = 400.0; ///< wavelength of the coarsest hill octave [m]
   double fade_m = 40.0;             ///< the hills grow in over this distance from the tile's edge [m]
   double planet_radius_m = 6.371e6; ///< the surface drops by r²/2R with distance r; 0 = flat [m]
+  double rock_band_m = 30.0;        ///< the tile's rock field goes on this far beyond its edge; 0 = none [m]
+  double rock_min_diameter_per_m = 0.01;  ///< beyond the edge, no rock smaller than this × its distance [m/m]
   template <class V>
   void VisitFields(V& v) {
     using config::Bound;
@@ -37,9 +40,14 @@ struct FarFieldConfig {
     v.Num("hill_wavelength_m", hill_wavelength_m, "m", Bound::Positive(), "wavelength of the coarsest hill octave");
     v.Num("fade_m", fade_m, "m", Bound::Positive(), "the hills grow in over this distance from the tile's edge");
     v.Num("planet_radius_m", planet_radius_m, "m", Bound::NonNegative(), "curvature drop r^2/2R with distance r; 0 = flat");
+    v.Num("rock_band_m", rock_band_m, "m", Bound::Closed(0.0, 1000.0), "the tile's rock field goes on this far beyond its edge (0 = no rocks on the ring)");
+    v.Num("rock_min_diameter_per_m", rock_min_diameter_per_m, "m/m", Bound::Closed(0.0, 1.0), "beyond the tile's edge, no rock smaller than this times its distance from the edge");
   }
   bool IsValid(std::string* why) const { return config::Validate(*this, why); }  ///< extent vs tile: TerrainConfig
 };
+
+/// The number of the ring's first vertices that are the tile's border loop (4 (nx - 1)).
+inline size_t FarFieldBorderVertices(const Heightfield& tile) { return 4 * static_cast<size_t>(tile.nx - 1); }
 
 /// The ring around `tile` (its border loop first, counter-clockwise seen from above). `relief` is
 /// the tile's fBm (MakeFbmRelief); the hills draw their own seed from `seed`. Empty when the

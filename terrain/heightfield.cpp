@@ -10,6 +10,11 @@ bool Heightfield::Contains(double x, double y) const {
   return u >= 0.0 && v >= 0.0 && u <= nx - 1 && v <= ny - 1;
 }
 
+double Heightfield::DistanceBeyond(double x, double y) const {
+  const double hx = 0.5 * SizeX(), hy = 0.5 * SizeY();
+  return std::max(std::abs(x - (origin_x_m + hx)) - hx, std::abs(y - (origin_y_m + hy)) - hy);
+}
+
 double Heightfield::HeightAt(double x, double y) const {
   const double u = std::clamp((x - origin_x_m) / resolution_m, 0.0, nx - 1.0);
   const double v = std::clamp((y - origin_y_m) / resolution_m, 0.0, ny - 1.0);

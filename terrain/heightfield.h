@@ -18,6 +18,8 @@ struct Heightfield {
   double SizeX() const { return (nx - 1) * resolution_m; }
   double SizeY() const { return (ny - 1) * resolution_m; }
   bool Contains(double x, double y) const;
+  /// Chebyshev distance of world (x, y) beyond the grid's rectangle: < 0 inside, 0 on its edge [m].
+  double DistanceBeyond(double x, double y) const;
   /// Bilinear height at world (x, y) [m]; clamped to the border outside the grid.
   double HeightAt(double x, double y) const;
   /// Upward unit normal from central differences at world (x, y).

@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include "terrain/random.h"
 
@@ -57,17 +58,6 @@ double ExpectedRockCount(const RockConfig& config, double area_m2, double d) {
 
 namespace {
 
-// Lowest heightfield point under a rock's footprint (centre and a ring at its radius), so the rock
-// is not left floating over a slope.
-double LowestGroundUnder(const Heightfield& height, double x, double y, double radius) {
-  double lowest = height.HeightAt(x, y);
-  for (int i = 0; i < 8; ++i) {
-    const double a = i * M_PI / 4.0;
-    lowest = std::min(lowest, height.HeightAt(x + radius * std::cos(a), y + radius * std::sin(a)));
-  }
-  return lowest;
-}
-
 float PrototypeHeight(const Mesh& mesh) {
   float top = 0.0f;
   for (const auto& v : mesh.vertices) top = std::max(top, v.z());
@@ -76,6 +66,39 @@ float PrototypeHeight(const Mesh& mesh) {
 
 }  // namespace
 
+double LowestGroundUnder(const std::function<double(double, double)>& ground, double x, double y, double radius) {
+  double lowest = ground(x, y);
+  for (int i = 0; i < 8; ++i) {
+    const double a = i * M_PI / 4.0;
+    lowest = std::min(lowest, ground(x + radius * std::cos(a), y + radius * std::sin(a)));
+  }
+  return lowest;
+}
+
+RockInstance ShapeRock(const RockConfig& config, const std::vector<Mesh>& prototypes, double diameter_m,
+                       double radius_m, double x, double y, const std::function<double(double, double)>& ground,
+                       Rng& rng) {
+  RockInstance rock;
+  rock.diameter_m = diameter_m;
+  const bool two_levels = prototypes.size() == 2 * static_cast<size_t>(config.prototypes);
+  const size_t shapes = two_levels ? config.prototypes : prototypes.size();
+  rock.prototype = static_cast<int>(rng.Next() % shapes);
+  if (two_levels && rock.diameter_m >= config.detailed_diameter_m) rock.prototype += config.prototypes;
+  const double z_scale = std::exp(0.2 * rng.Normal());  // height variety between instances
+  const double rock_height = PrototypeHeight(prototypes[rock.prototype]) * rock.diameter_m * z_scale;
+  const double base = LowestGroundUnder(ground, x, y, radius_m) - config.burial * rock_height;
+  const double yaw = rng.Uniform(0.0, 2.0 * M_PI);
+  const double tilt = rng.Uniform(0.0, config.max_tilt_rad), tilt_axis = rng.Uniform(0.0, 2.0 * M_PI);
+  const Eigen::Vector3f axis(std::cos(tilt_axis), std::sin(tilt_axis), 0.0f);
+  rock.T_world_rock = Eigen::Translation3f(x, y, base) * Eigen::AngleAxisf(tilt, axis) *
+                      Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()) *
+                      Eigen::Scaling(Eigen::Vector3f(rock.diameter_m, rock.diameter_m, rock.diameter_m * z_scale));
+  rock.center_world = Eigen::Vector3d(x, y, ground(x, y));
+  const double albedo = config.albedo_mean + config.albedo_spread * rng.Normal();
+  rock.albedo = static_cast<float>(std::clamp(albedo, 0.02, 0.9));
+  return rock;
+}
+
 std::vector<RockInstance> PlaceRocks(const RockConfig& config, const Heightfield& height,
                                      const std::vector<Mesh>& prototypes, uint64_t seed) {
   std::vector<RockInstance> rocks;
@@ -83,31 +106,15 @@ std::vector<RockInstance> PlaceRocks(const RockConfig& config, const Heightfield
   const GolombekSampler sampler(config);
   const double area = height.SizeX() * height.SizeY();
   const int64_t n = Rng(seed, "rocks.count").Poisson(area * sampler.CountAbove(config.min_diameter_m));
+  const auto ground = [&height](double x, double y) { return height.HeightAt(x, y); };
   rocks.reserve(n);
   for (int64_t i = 0; i < n; ++i) {
     Rng rng(seed, "rocks", static_cast<uint64_t>(i));
-    RockInstance rock;
-    rock.diameter_m = sampler.Sample(rng.Uniform());
-    const double r = std::min(0.5 * rock.diameter_m, 0.25 * std::min(height.SizeX(), height.SizeY()));
+    const double diameter = sampler.Sample(rng.Uniform());
+    const double r = std::min(0.5 * diameter, 0.25 * std::min(height.SizeX(), height.SizeY()));
     const double x = height.origin_x_m + rng.Uniform(r, height.SizeX() - r);
     const double y = height.origin_y_m + rng.Uniform(r, height.SizeY() - r);
-    const bool two_levels = prototypes.size() == 2 * static_cast<size_t>(config.prototypes);
-    const size_t shapes = two_levels ? config.prototypes : prototypes.size();
-    rock.prototype = static_cast<int>(rng.Next() % shapes);
-    if (two_levels && rock.diameter_m >= config.detailed_diameter_m) rock.prototype += config.prototypes;
-    const double z_scale = std::exp(0.2 * rng.Normal());  // height variety between instances
-    const double rock_height = PrototypeHeight(prototypes[rock.prototype]) * rock.diameter_m * z_scale;
-    const double base = LowestGroundUnder(height, x, y, r) - config.burial * rock_height;
-    const double yaw = rng.Uniform(0.0, 2.0 * M_PI);
-    const double tilt = rng.Uniform(0.0, config.max_tilt_rad), tilt_axis = rng.Uniform(0.0, 2.0 * M_PI);
-    const Eigen::Vector3f axis(std::cos(tilt_axis), std::sin(tilt_axis), 0.0f);
-    rock.T_world_rock = Eigen::Translation3f(x, y, base) * Eigen::AngleAxisf(tilt, axis) *
-                        Eigen::AngleAxisf(yaw, Eigen::Vector3f::UnitZ()) *
-                        Eigen::Scaling(Eigen::Vector3f(rock.diameter_m, rock.diameter_m, rock.diameter_m * z_scale));
-    rock.center_world = Eigen::Vector3d(x, y, height.HeightAt(x, y));
-    const double albedo = config.albedo_mean + config.albedo_spread * rng.Normal();
-    rock.albedo = static_cast<float>(std::clamp(albedo, 0.02, 0.9));
-    rocks.push_back(rock);
+    rocks.push_back(ShapeRock(config, prototypes, diameter, r, x, y, ground, rng));
   }
   return rocks;
 }

@@ -2,10 +2,12 @@
 // Rocks: diameters drawn from the Golombek & Rapp (1997) cumulative fractional-area model
 // F(D) = k·exp(-q(k)·D), irregular unit-diameter prototype meshes, and their placement.
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "terrain/heightfield.h"
 #include "terrain/mesh.h"
+#include "terrain/random.h"
 #include "terrain/terrain.h"
 
 namespace regolith::terrain {
@@ -40,6 +42,17 @@ Mesh MakeRockPrototype(const RockConfig& config, uint64_t seed, int index);
 /// 2·prototypes meshes: shapes 0..P-1 at `subdivisions`, then the same shapes one level finer
 /// (P..2P-1) for rocks of at least detailed_diameter_m, which are few but seen up close.
 std::vector<Mesh> MakeRockPrototypes(const RockConfig& config, uint64_t seed);
+
+/// Lowest ground under a footprint: its centre and 8 points on a circle of radius_m [m].
+double LowestGroundUnder(const std::function<double(double, double)>& ground, double x, double y, double radius_m);
+
+/// One rock of the given diameter standing at (x, y) on `ground` (world height at (x, y) [m]): its
+/// shape, height, orientation and albedo drawn from `rng` (in this order: prototype, height scale,
+/// yaw, tilt, tilt axis, albedo), its lowest point `burial`·height below the lowest ground within
+/// radius_m.
+RockInstance ShapeRock(const RockConfig& config, const std::vector<Mesh>& prototypes, double diameter_m,
+                       double radius_m, double x, double y, const std::function<double(double, double)>& ground,
+                       Rng& rng);
 
 /// Poisson rock field over the heightfield (centres at least a radius inside the border),
 /// each partially buried: its lowest point `burial`·height below the lowest ground under it.

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "terrain/craters.h"
+#include "terrain/far_field_rocks.h"
 #include "terrain/noise.h"
 #include "terrain/random.h"
 #include "terrain/rocks.h"
@@ -112,6 +113,9 @@ Terrain Generate(const TerrainConfig& config) {
   if (config.wall_height_m > 0.0) t.walls = MakeWalls(t.height, config.wall_height_m);
   t.far_field = MakeFarField(t.height, fbm, config.far_field, config.seed);  // after the craters: it meets the final border
   ApplyCratersToFarField(t.craters, config.craters, t.height, config.far_field.growth, config.seed, &t.far_field);
+  const std::vector<RockInstance> ring_rocks =  // after the ring's craters: they sit on its final surface
+      PlaceFarFieldRocks(config.rocks, config.far_field, t.height, t.far_field, t.rock_prototypes, config.seed);
+  t.rocks.insert(t.rocks.end(), ring_rocks.begin(), ring_rocks.end());
   t.albedo = AlbedoField(config.albedo, noise::Mix64(config.seed ^ StreamId("albedo")));
   return t;
 }

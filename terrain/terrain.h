@@ -143,7 +143,7 @@ struct Terrain {
   Heightfield height;
   std::vector<Crater> craters;
   std::vector<Mesh> rock_prototypes;  ///< unit-diameter meshes centred on their base (see MakeRockPrototypes)
-  std::vector<RockInstance> rocks;
+  std::vector<RockInstance> rocks;      ///< the tile's (PlaceRocks), then the ring's (PlaceFarFieldRocks)
   Mesh walls;                          ///< static extra geometry (lab walls), world frame; may be empty
   Mesh far_field;                      ///< the ring beyond the tile (MakeFarField), world frame; may be empty
   AlbedoField albedo;

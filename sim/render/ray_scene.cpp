@@ -1,5 +1,6 @@
 #include "sim/render/ray_scene.h"
 #include "sim/render/ray_scene_impl.h"
+#include "terrain/far_field.h"
 
 #include <embree3/rtcore.h>
 #include <pmmintrin.h>
@@ -142,7 +143,7 @@ RayScene::RayScene(const terrain::Terrain& terrain) : impl_(std::make_unique<Imp
     impl_->far_field_geom = rtcAttachGeometry(impl_->root, g);
     rtcReleaseGeometry(g);
     impl_->SetGeom(impl_->far_field_geom, terrain::SurfaceId::kFarField, -1);
-    impl_->AttachFarField(terrain.far_field);
+    impl_->AttachFarField(terrain.far_field, terrain::FarFieldBorderVertices(terrain.height));
   }
   impl_->AttachRocks(terrain);
   impl_->BuildRockNormals(terrain);

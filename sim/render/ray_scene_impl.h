@@ -58,7 +58,8 @@ struct RayScene::Impl {
   void AttachRocks(const terrain::Terrain& terrain);
   void BuildGroundSlopes(const terrain::Heightfield& hf);
   void BuildRockNormals(const terrain::Terrain& terrain);
-  void AttachFarField(const terrain::Mesh& ring);
+  /// The ring's corner normals; its first `border` vertices are the tile's border loop.
+  void AttachFarField(const terrain::Mesh& ring, size_t border);
   /// Smooth shading normal of the ground at world (x, y) (bilinear in the vertex slopes).
   Eigen::Vector3f GroundNormal(float x, float y) const;
   /// Smooth world-space normal (not unit) of a rock's triangle at barycentrics (u, v).

@@ -54,11 +54,10 @@ void RayScene::Impl::BuildRockNormals(const terrain::Terrain& terrain) {
   for (const terrain::RockInstance& rock : terrain.rocks) rock_prototype.push_back(rock.prototype);
 }
 
-void RayScene::Impl::AttachFarField(const terrain::Mesh& ring) {
+void RayScene::Impl::AttachFarField(const terrain::Mesh& ring, size_t border) {
   far_field_corners = CornerNormals(ring);
-  // The ring's first vertices are the tile's border loop (MakeFarField): there its normals are
-  // the ground's own, so that shading has no seam where the tile ends.
-  const size_t border = 4 * static_cast<size_t>(grid_nx - 1);
+  // On the tile's border loop (MakeFarField) the normals are the ground's own, so that shading
+  // has no seam where the tile ends.
   for (size_t t = 0; t < ring.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       const int v = ring.triangles[t][k];

@@ -70,11 +70,7 @@ constexpr float kFarStretchM = 10.0f;  // see Surface()
 
 /// 0 on the tile's edge, rising to 1 at kFarStretchM beyond it (Chebyshev distance).
 float FarFieldWeight(const terrain::Terrain& terrain, const Eigen::Vector3f& p) {
-  const terrain::Heightfield& h = terrain.height;
-  const float half = static_cast<float>(0.5 * h.SizeX());
-  const float cx = static_cast<float>(h.origin_x_m) + half, cy = static_cast<float>(h.origin_y_m) + half;
-  const float d = std::max(std::abs(p.x() - cx), std::abs(p.y() - cy)) - half;
-  return std::clamp(d / kFarStretchM, 0.0f, 1.0f);
+  return std::clamp(static_cast<float>(terrain.height.DistanceBeyond(p.x(), p.y())) / kFarStretchM, 0.0f, 1.0f);
 }
 
 /// The shading frame of one hit: the macro normal (smooth, or the facet's for flat shading), the

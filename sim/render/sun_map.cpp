@@ -20,13 +20,12 @@ Eigen::Vector3f JitterSunDirection(const Eigen::Vector3f& sun_dir, float angular
 
 namespace {
 
-/// Visible fraction of the sun (0-255) from each of the points, lifted by lift_m[i], n_samples
-/// jittered rays each (the jitter keyed by key and the point's index).
-std::vector<uint8_t> CastVisibility(const RayScene& scene, const std::vector<Eigen::Vector3f>& points,
-                                    const std::vector<float>& lift_m, const Eigen::Vector3f& sun_dir,
+/// Visible fraction of the sun (0-255) from n points, the k-th at origin(k) (already lifted off its
+/// surface), n_samples jittered rays each (the jitter keyed by key and k).
+template <class Origin>
+std::vector<uint8_t> CastVisibility(const RayScene& scene, int n, const Origin& origin, const Eigen::Vector3f& sun_dir,
                                     float angular_radius_rad, int n_samples, uint64_t key) {
-  std::vector<uint8_t> vis(points.size());
-  const int n = static_cast<int>(points.size());
+  std::vector<uint8_t> vis(static_cast<size_t>(n));
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 256), [&](const tbb::blocked_range<int>& range) {
     ScopedFlushDenormals ftz;
     RayPacket16 rays;
@@ -38,9 +37,10 @@ std::vector<uint8_t> CastVisibility(const RayScene& scene, const std::vector<Eig
           const int k = std::min(x0 + i, range.end() - 1);
           const uint64_t h = HashCombine(key, static_cast<uint64_t>(k) * 64 + s);
           const Eigen::Vector3f d = JitterSunDirection(sun_dir, angular_radius_rad, UnitFloat(h), UnitFloat(h << 24));
-          rays.ox[i] = points[k].x();
-          rays.oy[i] = points[k].y();
-          rays.oz[i] = points[k].z() + lift_m[k];
+          const Eigen::Vector3f o = origin(k);
+          rays.ox[i] = o.x();
+          rays.oy[i] = o.y();
+          rays.oz[i] = o.z();
           rays.dx[i] = d.x();
           rays.dy[i] = d.y();
           rays.dz[i] = d.z();
@@ -65,52 +65,26 @@ SunVisibilityMap::SunVisibilityMap(const RayScene& scene, const terrain::Heightf
                                    const terrain::Mesh* far_field)
     : nx_(hf.nx), ny_(hf.ny), origin_x_(static_cast<float>(hf.origin_x_m)),
       origin_y_(static_cast<float>(hf.origin_y_m)), inv_res_(static_cast<float>(1.0 / hf.resolution_m)),
-      max_u_(static_cast<float>(hf.nx - 1)), max_v_(static_cast<float>(hf.ny - 1)), sun_dir_(sun_dir),
-      vis_(static_cast<size_t>(hf.nx) * hf.ny) {
+      max_u_(static_cast<float>(hf.nx - 1)), max_v_(static_cast<float>(hf.ny - 1)), sun_dir_(sun_dir) {
   const int n_samples = angular_radius_rad > 0.0f ? std::max(samples, 1) : 1;
-  const uint64_t key = StreamId("sun_map_jitter");
-  tbb::parallel_for(tbb::blocked_range<int>(0, ny_), [&](const tbb::blocked_range<int>& rows) {
-    ScopedFlushDenormals ftz;
-    RayPacket16 rays;
-    uint8_t occluded[kPacketSize];
-    for (int iy = rows.begin(); iy < rows.end(); ++iy) {
-      for (int x0 = 0; x0 < nx_; x0 += kPacketSize) {
-        int lit[kPacketSize] = {0};
-        for (int s = 0; s < n_samples; ++s) {
-          for (int i = 0; i < kPacketSize; ++i) {
-            const int ix = std::min(x0 + i, nx_ - 1);
-            const uint64_t h = HashCombine(key, (static_cast<uint64_t>(iy) * nx_ + ix) * 64 + s);
-            const Eigen::Vector3f d = JitterSunDirection(sun_dir, angular_radius_rad, UnitFloat(h), UnitFloat(h << 24));
-            rays.ox[i] = static_cast<float>(hf.origin_x_m + ix * hf.resolution_m);
-            rays.oy[i] = static_cast<float>(hf.origin_y_m + iy * hf.resolution_m);
-            rays.oz[i] = hf.At(ix, iy) + 1e-3f;  // lifted 1 mm so the vertex' own cells do not count
-            rays.dx[i] = d.x();
-            rays.dy[i] = d.y();
-            rays.dz[i] = d.z();
-            rays.tnear[i] = 1e-3f;
-            rays.tfar[i] = 1e30f;
-            rays.valid[i] = x0 + i < nx_ ? -1 : 0;
-          }
-          scene.Occluded16(rays, occluded, true);
-          for (int i = 0; i < kPacketSize; ++i) lit[i] += occluded[i] ? 0 : 1;
-        }
-        for (int i = 0; i < kPacketSize && x0 + i < nx_; ++i)
-          vis_[static_cast<size_t>(iy) * nx_ + x0 + i] = static_cast<uint8_t>((255 * lit[i] + n_samples / 2) / n_samples);
-      }
-    }
-  });
+  const auto grid_point = [&hf](int k) {  // lifted 1 mm so the vertex' own cells do not count
+    const int ix = k % hf.nx, iy = k / hf.nx;
+    return Eigen::Vector3f(static_cast<float>(hf.origin_x_m + ix * hf.resolution_m),
+                           static_cast<float>(hf.origin_y_m + iy * hf.resolution_m), hf.At(ix, iy) + 1e-3f);
+  };
+  vis_ = CastVisibility(scene, nx_ * ny_, grid_point, sun_dir, angular_radius_rad, n_samples, StreamId("sun_map_jitter"));
   rays_cast_ = static_cast<int64_t>(nx_) * ny_ * n_samples;
   if (!far_field || far_field->vertices.empty()) return;
   far_field_ = far_field;
   // Lifted off the surface in proportion to the ring's cell size, which grows with distance.
   const float cx = static_cast<float>(hf.origin_x_m + 0.5 * hf.SizeX()), cy = static_cast<float>(hf.origin_y_m + 0.5 * hf.SizeY());
-  std::vector<float> lift(far_field->vertices.size());
-  for (size_t i = 0; i < lift.size(); ++i) {
-    const Eigen::Vector3f& p = far_field->vertices[i];
-    lift[i] = 1e-3f * std::max(1.0f, std::hypot(p.x() - cx, p.y() - cy) / 10.0f);
-  }
-  far_vis_ = CastVisibility(scene, far_field->vertices, lift, sun_dir, angular_radius_rad, n_samples,
-                            StreamId("sun_map_jitter_far_field"));
+  const auto ring_point = [&](int k) {
+    const Eigen::Vector3f& p = far_field->vertices[k];
+    const float lift_m = 1e-3f * std::max(1.0f, std::hypot(p.x() - cx, p.y() - cy) / 10.0f);
+    return Eigen::Vector3f(p.x(), p.y(), p.z() + lift_m);
+  };
+  far_vis_ = CastVisibility(scene, static_cast<int>(far_field->vertices.size()), ring_point, sun_dir,
+                            angular_radius_rad, n_samples, StreamId("sun_map_jitter_far_field"));
   rays_cast_ += static_cast<int64_t>(far_vis_.size()) * n_samples;
 }
 

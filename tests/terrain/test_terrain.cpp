@@ -125,6 +125,16 @@ TEST(Heightfield, HeightAtIsExactOnAPlane) {
   EXPECT_FALSE(h.Contains(-1.1, 2.5));
 }
 
+TEST(Heightfield, DistanceBeyondIsTheChebyshevDistanceOutsideTheGrid) {
+  Heightfield h;  // x in [-1, 3], y in [2, 4]: not square, so the two halves must not be mixed up
+  h.nx = 41, h.ny = 21, h.resolution_m = 0.1, h.origin_x_m = -1.0, h.origin_y_m = 2.0;
+  EXPECT_NEAR(h.DistanceBeyond(1.0, 3.0), -1.0, 1e-12);  // the centre: 1 m from the nearer (y) edges
+  EXPECT_NEAR(h.DistanceBeyond(3.0, 3.0), 0.0, 1e-12);   // on the east edge
+  EXPECT_NEAR(h.DistanceBeyond(3.5, 3.0), 0.5, 1e-12);
+  EXPECT_NEAR(h.DistanceBeyond(-1.2, 4.7), 0.7, 1e-12);  // beyond a corner: the larger of the two
+  EXPECT_NEAR(h.DistanceBeyond(2.9, 2.5), -0.1, 1e-12);
+}
+
 TEST(Heightfield, MeshHasTwoUpwardTrianglesPerCell) {
   const Terrain t = Generate(SmallConfig(Preset::kEtna));
   const Mesh m = HeightfieldMesh(t.height);

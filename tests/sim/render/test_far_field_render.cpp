@@ -3,9 +3,12 @@
 // the documented gradient at the documented irradiance.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "render_test_util.h"
+#include "sim/render/ray_scene.h"
 #include "sim/render/render_view.h"
 #include "sim/render/renderer.h"
 #include "terrain/terrain.h"
@@ -137,6 +140,66 @@ TEST(FarFieldRender, TheSunMapOnTheRingsVerticesShadesLikeExactShadowRays) {
   EXPECT_GT(shadowed, far / 10) << "the low sun should leave parts of the ring in shadow";
   // Measured 0.044 (the sun map at 3 % of the distance); 0.32 with the ring always lit.
   EXPECT_LT(diff / sum, 0.1) << "the ring's vertex sun map disagrees with exact shadow rays";
+}
+
+/// Shading normal of the first hit straight down onto (x, y), and what it hit.
+std::pair<Eigen::Vector3f, uint8_t> ShadingNormalBelow(const RayScene& scene, float x, float y) {
+  RayPacket16 rays{};
+  for (int i = 0; i < kPacketSize; ++i) {
+    rays.ox[i] = x, rays.oy[i] = y, rays.oz[i] = 50.0f;
+    rays.dx[i] = 0.0f, rays.dy[i] = 0.0f, rays.dz[i] = -1.0f;
+    rays.tnear[i] = 0.0f, rays.tfar[i] = 1e30f;
+    rays.valid[i] = i == 0 ? -1 : 0;
+  }
+  HitPacket16 hits;
+  scene.Intersect16(rays, &hits, false);
+  return {Eigen::Vector3f(hits.sx[0], hits.sy[0], hits.sz[0]), hits.semantic[0]};
+}
+
+TEST(FarFieldRender, ShadingNormalsAreContinuousAcrossTheSeam) {
+  // The sun shades with the smooth normal, so a jump in it across the seam would draw the tile's
+  // edge into the image. 0.5 mm either side of the east edge (x = 3 m) the ground's bilinear
+  // vertex normals and the ring's interpolated corner normals must agree.
+  const terrain::Terrain t = SmallEtna();
+  const RayScene scene(t);
+  const float edge = static_cast<float>(t.height.origin_x_m + t.height.SizeX());
+  double max_deg = 0.0, sum_deg = 0.0;
+  int n = 0;
+  for (float y = -2.9f; y <= 2.9f; y += 0.0137f, ++n) {
+    const auto [inside, id_in] = ShadingNormalBelow(scene, edge - 5e-4f, y);
+    const auto [outside, id_out] = ShadingNormalBelow(scene, edge + 5e-4f, y);
+    ASSERT_EQ(id_in, kGround) << "y " << y;
+    ASSERT_EQ(id_out, kFar) << "y " << y;
+    const double deg = std::acos(std::clamp(static_cast<double>(inside.dot(outside)), -1.0, 1.0)) * 180.0 / M_PI;
+    max_deg = std::max(max_deg, deg);
+    sum_deg += deg;
+  }
+  EXPECT_LT(max_deg, 1.0) << "mean " << sum_deg / n << " deg over " << n << " points";
+}
+
+/// Rock pixels whose surface point lies beyond the tile's edge, looking across the seam.
+int RockPixelsBeyondTheTile(double rock_band_m) {
+  terrain::TerrainConfig c = terrain::MakePresetConfig(terrain::Preset::kEtna, 11, 6.0);
+  c.resolution_m = 0.05;
+  c.far_field.extent_m = 800.0;
+  c.far_field.rock_band_m = rock_band_m;
+  const terrain::Terrain t = terrain::Generate(c);
+  const SeamView s = RenderAcrossTheSeam(t);
+  constexpr uint8_t kRock = static_cast<uint8_t>(terrain::SurfaceId::kRock);
+  int beyond = 0;
+  for (int v = 0; v < s.cam.height; ++v)
+    for (int u = 0; u < s.cam.width; ++u) {
+      if (s.view.semantic.at<uint8_t>(v, u) != kRock) continue;
+      const Eigen::Vector3d p = s.T_world_cam.translation() + s.view.depth.at<float>(v, u) * RayOf(s, u, v);
+      beyond += t.height.DistanceBeyond(p.x(), p.y()) > 0.2;
+    }
+  return beyond;
+}
+
+TEST(FarFieldRender, RocksGoOnBeyondTheTilesEdge) {
+  const int with = RockPixelsBeyondTheTile(30.0), without = RockPixelsBeyondTheTile(0.0);
+  EXPECT_EQ(without, 0) << "without the ring's rocks none stands beyond the edge";
+  EXPECT_GT(with, 200) << "rock pixels beyond the edge";
 }
 
 TEST(SkyRadiance, HasTheHorizonRatioAndGivesAHorizontalSurfaceTheAmbientIrradiance) {
