@@ -3,6 +3,7 @@
 // distance; and the height query they stand on is exact on the ring's triangles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "terrain/far_field.h"
@@ -65,20 +66,29 @@ TEST(FarFieldRocks, StandOnTheRingWithinTheBandAndAreNotSmallerThanTheirDistance
   }
 }
 
-TEST(FarFieldRocks, NearTheTileTheyHaveTheTilesDensity) {
-  // The first band, [0, 1) m beyond an 8 m tile, has 4·(5² − 4²) = 36 m² and the tile's size law.
-  const TerrainConfig c = SmallEtna(1.0);
+TEST(FarFieldRocks, EachBandHasTheTilesDensityAboveItsSmallestSize) {
+  // An 8 m tile and an 8 m band: bands [0, 1), [1, 2), [2, 4), [4, 8) m beyond the edge, of
+  // 4·((4 + hi)² − (4 + lo)²) m², each with the tile's size law above max(min, 0.02·lo).
+  TerrainConfig c = SmallEtna(8.0);
+  c.far_field.rock_min_diameter_per_m = 0.02;
   const Terrain t = Generate(c);
-  double expected = 0.0;
-  int seeds = 0;
-  int64_t count = 0;
-  for (uint64_t seed = 1; seed <= 20; ++seed, ++seeds) {
-    count += static_cast<int64_t>(
-        PlaceFarFieldRocks(c.rocks, c.far_field, t.height, t.far_field, t.rock_prototypes, seed).size());
-    expected += ExpectedRockCount(c.rocks, 36.0, c.rocks.min_diameter_m);
+  const double lo[] = {0.0, 1.0, 2.0, 4.0}, hi[] = {1.0, 2.0, 4.0, 8.0};
+  double expected[4] = {0.0}, count[4] = {0.0};
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    for (const RockInstance& r :
+         PlaceFarFieldRocks(c.rocks, c.far_field, t.height, t.far_field, t.rock_prototypes, seed)) {
+      const double beyond = t.height.DistanceBeyond(r.center_world.x(), r.center_world.y());
+      for (int b = 0; b < 4; ++b) count[b] += beyond >= lo[b] && beyond < hi[b];
+    }
+    for (int b = 0; b < 4; ++b) {
+      const double area = 4.0 * ((4.0 + hi[b]) * (4.0 + hi[b]) - (4.0 + lo[b]) * (4.0 + lo[b]));
+      expected[b] += ExpectedRockCount(c.rocks, area, std::max(c.rocks.min_diameter_m, 0.02 * lo[b]));
+    }
   }
-  ASSERT_GT(expected, 200.0);
-  EXPECT_NEAR(static_cast<double>(count), expected, 4.0 * std::sqrt(expected)) << seeds << " seeds";
+  for (int b = 0; b < 4; ++b) {
+    ASSERT_GT(expected[b], 200.0);
+    EXPECT_NEAR(count[b], expected[b], 4.0 * std::sqrt(expected[b])) << "band [" << lo[b] << ", " << hi[b] << ") m";
+  }
 }
 
 TEST(FarFieldRocks, TheTilesOwnRocksStayAsTheyWereAndTheRingsComeAfter) {
