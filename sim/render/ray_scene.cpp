@@ -158,16 +158,19 @@ int64_t RayScene::rock_instances() const { return static_cast<int64_t>(impl_->ro
 
 namespace {
 
+// Inactive lanes get a harmless ray: Debian's Embree 3.13 (assertions on) checks every lane of an
+// AVX2 hybrid packet, active or not, and aborts on an inactive one that holds a miss's 1e30 origin.
 void ToEmbree(const RayPacket16& in, RTCRay16* r) {
   for (int i = 0; i < kPacketSize; ++i) {
-    r->org_x[i] = in.ox[i];
-    r->org_y[i] = in.oy[i];
-    r->org_z[i] = in.oz[i];
-    r->dir_x[i] = in.dx[i];
-    r->dir_y[i] = in.dy[i];
-    r->dir_z[i] = in.dz[i];
-    r->tnear[i] = in.tnear[i];
-    r->tfar[i] = in.tfar[i];
+    const bool on = in.valid[i] != 0;
+    r->org_x[i] = on ? in.ox[i] : 0.0f;
+    r->org_y[i] = on ? in.oy[i] : 0.0f;
+    r->org_z[i] = on ? in.oz[i] : 0.0f;
+    r->dir_x[i] = on ? in.dx[i] : 0.0f;
+    r->dir_y[i] = on ? in.dy[i] : 0.0f;
+    r->dir_z[i] = on ? in.dz[i] : 1.0f;
+    r->tnear[i] = on ? in.tnear[i] : 0.0f;
+    r->tfar[i] = on ? in.tfar[i] : 0.0f;
     r->time[i] = 0.0f;
     r->mask[i] = 0xFFFFFFFFu;
     r->id[i] = static_cast<unsigned>(i);

@@ -54,7 +54,7 @@ int64_t RayScene::CastBare(const Eigen::Isometry3d& T_world_cam, const PinholeCa
           for (int i = 0; i < 16; ++i) {
             const bool hit = valid[i] != 0 && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
             shadow_valid[i] = hit ? -1 : 0;
-            const float t = rh.ray.tfar[i];
+            const float t = hit ? rh.ray.tfar[i] : 0.0f;  // a miss keeps a finite origin (see ToEmbree)
             shadow.org_x[i] = rh.ray.org_x[i] + t * rh.ray.dir_x[i];
             shadow.org_y[i] = rh.ray.org_y[i] + t * rh.ray.dir_y[i];
             shadow.org_z[i] = rh.ray.org_z[i] + t * rh.ray.dir_z[i];

@@ -109,17 +109,22 @@ int Run(const BenchArgs& a) {
   const sim::StereoRenderer map_renderer(t, rig, Config(a, sim::ShadowMode::kSunMap));
   const sim::StereoRenderer ray_renderer(t, rig, Config(a, sim::ShadowMode::kRays));
   const sim::StereoRenderer flat_renderer(t, rig, Config(a, sim::ShadowMode::kSunMap, false));
-  terrain::Terrain no_ring = t;  // the scene before the far field (issue 14): the tile ends in view
-  no_ring.far_field = terrain::Mesh{};
+  // The scene before the far field (issue 14): the tile ends in view. And the ring without its rocks.
+  terrain::TerrainConfig no_ring_config = t.config, no_ring_rocks_config = t.config;
+  no_ring_config.far_field.enabled = false;
+  no_ring_rocks_config.far_field.rock_band_m = 0.0;
+  const terrain::Terrain no_ring = terrain::Generate(no_ring_config);
+  const terrain::Terrain no_ring_rocks = terrain::Generate(no_ring_rocks_config);
   const sim::StereoRenderer no_ring_renderer(no_ring, rig, Config(a, sim::ShadowMode::kSunMap));
+  const sim::StereoRenderer no_ring_rocks_renderer(no_ring_rocks, rig, Config(a, sim::ShadowMode::kSunMap));
   const auto m0 = Clock::now();
   map_renderer.PrepareLighting(sun);
   const double sun_map_s = Seconds(m0, Clock::now());
   int64_t lit = 0;
-  const Timing tm = TimeInterleaved(scene, {&map_renderer, &ray_renderer, &flat_renderer, &no_ring_renderer}, sun,
-                                    poses, &lit);
+  const Timing tm = TimeInterleaved(
+      scene, {&map_renderer, &ray_renderer, &flat_renderer, &no_ring_renderer, &no_ring_rocks_renderer}, sun, poses, &lit);
   const double map_s = tm.renderer_s[0], rays_s = tm.renderer_s[1], flat_s = tm.renderer_s[2],
-               no_ring_s = tm.renderer_s[3];
+               no_ring_s = tm.renderer_s[3], no_ring_rocks_s = tm.renderer_s[4];
   const double n = a.frames, pixels = 2.0 * rig.width * rig.height * n;
   std::cout << "preset: " << a.preset << "\nframes: " << a.frames << "\nimage: " << rig.width << "x" << rig.height
             << "\nspp: " << a.spp << "\nground_triangles: " << scene.ground_triangles()
@@ -138,6 +143,8 @@ int Run(const BenchArgs& a) {
             << "\nfar_field_triangles: " << t.far_field.triangles.size()
             << "\nno_far_field_pairs_per_s: " << n / no_ring_s
             << "\nfar_field_vs_none_time_ratio: " << map_s / no_ring_s
+            << "\nfar_field_rock_instances: " << t.rocks.size() - no_ring_rocks.rocks.size()
+            << "\nfar_field_rocks_vs_no_ring_rocks_time_ratio: " << map_s / no_ring_rocks_s
             << "\nlit_fraction: " << lit / pixels << "\nalbedo_ns_per_call_1_thread: " << AlbedoNsPerCall(t) << "\n";
   return 0;
 }
