@@ -8,6 +8,7 @@
 
 #include "scenarios/scenario_yaml.h"
 #include "scenarios/simulate.h"
+#include "slam/metrics/pose_error.h"
 
 namespace regolith::scenarios::testing {
 
@@ -49,13 +50,7 @@ Eigen::Isometry3d GroundTruthAt(const slam::io::EurocDataset& dataset, int64_t t
 }
 
 Eigen::Isometry3d TrueSubmapPose(const SimulatedRun& run, const slam::Submap& submap) {
-  const Eigen::Isometry3d T_world_body = GroundTruthAt(*run.dataset, submap.first_t_ns);
-  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d x = (T_world_body.linear().col(0) - z * z.dot(T_world_body.linear().col(0))).normalized();
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() << x, z.cross(x), z;
-  T.translation() = T_world_body.translation();
-  return T;
+  return slam::GravityAlignedFrame(GroundTruthAt(*run.dataset, submap.first_t_ns));
 }
 
 LoopError ErrorAgainstTruth(const SimulatedRun& run, int64_t query_id, int64_t match_id,

@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 
 #include "scenarios/dataset_slam.h"
+#include "scenarios/run_metrics.h"
 #include "scenarios/scenario_yaml.h"
 #include "scenarios/simulate.h"
 #include "slam/loop/match3d/correspondences.h"
@@ -24,6 +26,7 @@ struct BenchPair {
   slam::UncertainPose prior;
   slam::Match3dConfig config;
   slam::SubmapFeaturesPtr query_features, match_features;
+  Eigen::Isometry3d T_query_match_gt = Eigen::Isometry3d::Identity();  ///< from the dataset's ground truth
 };
 BenchPair g_pair;
 
@@ -54,6 +57,10 @@ void Load(const std::string& dataset_dir) {
   g_pair.query = run.pipeline->submaps().at(best->query_id);
   g_pair.match = run.pipeline->submaps().at(best->match_id);
   g_pair.prior = {best->T_query_match, best->cov};
+  std::map<int64_t, Eigen::Isometry3d> gt;
+  for (const auto& p : dataset.ground_truth()) gt[p.t_ns] = p.T_world_body;
+  const std::vector<Eigen::Isometry3d> origins = scenarios::GroundTruthOrigins({g_pair.query, g_pair.match}, gt);
+  g_pair.T_query_match_gt = origins[0].inverse() * origins[1];
   g_pair.query_features = slam::ComputeSubmapFeatures(g_pair.query->id, *g_pair.query->cloud, g_pair.config);
   g_pair.match_features = slam::ComputeSubmapFeatures(g_pair.match->id, *g_pair.match->cloud, g_pair.config);
   std::printf("pair: submap %ld (%zu points, %zu keypoints) vs %ld (%zu points, %zu keypoints), overlap score %.2f\n",
@@ -80,6 +87,31 @@ void BM_Match3dSubmapFeatures(benchmark::State& state) {
   state.counters["keypoints"] = static_cast<double>(f->size());
 }
 
+// Where 3D recall is lost, against the exact relative pose: a correspondence is right when its two
+// keypoints land within kRightM of each other under the true T_query_match; a match keypoint is
+// repeated when some query keypoint lies that close to it.
+constexpr double kRightM = 0.1;
+
+void GroundTruthCounters(benchmark::State& state, const slam::DescriptorMatches& matches) {
+  const auto& q = *g_pair.query_features->keypoints;
+  const auto& m = *g_pair.match_features->keypoints;
+  const auto in_query = [&](int j) { return g_pair.T_query_match_gt * m[j].getVector3fMap().cast<double>(); };
+  int right = 0, repeated = 0, seen = 0;
+  for (const auto& c : *matches.correspondences)  // index_query = match keypoint, index_match = query keypoint
+    right += (in_query(c.index_query) - q[c.index_match].getVector3fMap().cast<double>()).norm() < kRightM;
+  for (size_t j = 0; j < m.size(); ++j) {
+    const Eigen::Vector3d p = in_query(static_cast<int>(j));
+    double nearest = 1e9;
+    for (const auto& k : q) nearest = std::min(nearest, (p - k.getVector3fMap().cast<double>()).norm());
+    seen += nearest < 1.0;  // inside the query submap's keypoint cover at all
+    repeated += nearest < kRightM;
+  }
+  state.counters["gt_right_correspondences"] = right;
+  state.counters["gt_right_fraction"] = matches.correspondences->empty() ? 0.0 : double(right) / matches.correspondences->size();
+  state.counters["gt_repeated_keypoints"] = repeated;
+  state.counters["gt_keypoints_in_overlap"] = seen;
+}
+
 void PairCounters(benchmark::State& state, const slam::Match3dResult& r) {
   state.counters["correspondences"] = r.correspondences;
   state.counters["hypotheses"] = r.hypotheses;
@@ -101,6 +133,10 @@ void BM_Match3dPair(benchmark::State& state) {
   const auto exact = slam::MatchDescriptors(*g_pair.query_features, *g_pair.match_features, g_pair.config, true);
   state.counters["agreement"] = slam::Agreement(approx, exact);  // same NN as exact search [-]
   state.counters["exact_correspondences"] = static_cast<double>(exact.correspondences->size());
+  GroundTruthCounters(state, approx);
+  const slam::Match3dResult r_gt = matcher.MatchFeatures(*g_pair.query_features, *g_pair.match_features,
+                                                         {g_pair.T_query_match_gt, g_pair.prior.cov});
+  state.counters["accepted_with_true_prior"] = r_gt.result.accepted ? 1 : 0;
 }
 
 // The same pair with an exact kd-tree: the baseline. ratio = exact time / approximate time,
@@ -125,9 +161,28 @@ void BM_Match3dPairExactSearch(benchmark::State& state) {
   state.counters["agreement"] = slam::Agreement(a, e);
 }
 
+// The CSHOT support radius against the truth: how many descriptor matches are right, and whether
+// the pair is accepted. Arg = radius [cm]; the LRF radius follows it.
+void BM_Match3dShotRadius(benchmark::State& state) {
+  slam::Match3dConfig config = g_pair.config;
+  config.features.shot_radius_m = config.features.lrf_radius_m = state.range(0) / 100.0;
+  slam::SubmapFeaturesPtr q, m;
+  for (auto _ : state) {
+    q = slam::ComputeSubmapFeatures(g_pair.query->id, *g_pair.query->cloud, config);
+    m = slam::ComputeSubmapFeatures(g_pair.match->id, *g_pair.match->cloud, config);
+  }
+  const slam::SubmapFeaturesPtr saved_q = g_pair.query_features, saved_m = g_pair.match_features;
+  g_pair.query_features = q, g_pair.match_features = m;
+  GroundTruthCounters(state, slam::MatchDescriptors(*q, *m, config, false));
+  const slam::Match3dResult r = slam::Match3dMatcher(config).MatchFeatures(*q, *m, g_pair.prior);
+  PairCounters(state, r);
+  g_pair.query_features = saved_q, g_pair.match_features = saved_m;
+}
+
 BENCHMARK(BM_Match3dSubmapFeatures)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Match3dPair)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_Match3dPairExactSearch)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Match3dShotRadius)->Unit(benchmark::kMillisecond)->Iterations(1)->Arg(25)->Arg(40)->Arg(60)->Arg(80);
 
 }  // namespace
 }  // namespace regolith
