@@ -1,7 +1,7 @@
 #pragma once
 // CSHOT correspondences by nearest neighbour in descriptor space (paper §IV-A): every query
 // keypoint's nearest match-submap descriptor, kept below a squared-distance threshold. The
-// approximate index (FLANN randomized kd-trees, built once per submap) is the default; an exact
+// approximate index (FLANN hierarchical k-means trees, built once per submap) is the default; an exact
 // kd-tree is the baseline (thousands of 1344-D descriptors: tens of seconds on 2 cores).
 #include <pcl/correspondence.h>
 

@@ -23,7 +23,7 @@ struct Match3dFeatureConfig {
   int max_keypoints = 1500;            ///< keep the most curved ones beyond this [-]
   double shot_radius_m = 0.4;          ///< CSHOT support radius [m]
   double lrf_radius_m = 0.4;           ///< BOARD local reference frame radius [m]
-  int flann_trees = 4;                 ///< randomized kd-trees of the descriptor index [-]
+  int flann_trees = 4;                 ///< hierarchical k-means trees of the descriptor index [-]
   template <class V>
   void VisitFields(V& v) {
     using config::Bound;
@@ -40,7 +40,7 @@ struct Match3dFeatureConfig {
     v.Num("max_keypoints", max_keypoints, "-", Bound::Closed(1, 1e6), "most curved keypoints kept");
     v.Num("shot_radius_m", shot_radius_m, "m", Bound::Positive(), "CSHOT support radius");
     v.Num("lrf_radius_m", lrf_radius_m, "m", Bound::Positive(), "BOARD local reference frame radius");
-    v.Num("flann_trees", flann_trees, "-", Bound::Closed(1, 64), "randomized kd-trees of the descriptor index");
+    v.Num("flann_trees", flann_trees, "-", Bound::Closed(1, 64), "hierarchical k-means trees of the descriptor index");
   }
 };
 
@@ -65,7 +65,7 @@ struct Match3dConfig {
   double min_overlap = 0.3;            ///< overlapping fraction of the smaller cloud, at least [-]
   double cov_floor_rad = config::DegToRad(0.5);  ///< σ added to the ICP covariance's rotation [rad]
   double cov_floor_m = 0.1;            ///< σ added to the ICP covariance's translation [m]: the measured error of accepted quick-form loops, 0.11–0.17 m
-  int seed = 7;                        ///< seed of FLANN's randomized trees [-]
+  int seed = 7;                        ///< seed of the descriptor index's k-means++ centres [-]
   template <class V>
   void VisitFields(V& v) {
     using config::Bound;
@@ -88,7 +88,7 @@ struct Match3dConfig {
     v.Num("min_overlap", min_overlap, "-", Bound::OpenClosed(0, 1), "minimum overlapping fraction");
     v.Angle("cov_floor_deg", cov_floor_rad, Bound::Positive(), "σ floor of the rotation covariance");
     v.Num("cov_floor_m", cov_floor_m, "m", Bound::Positive(), "σ floor of the translation covariance");
-    v.Num("seed", seed, "-", Bound::NonNegative(), "seed of the randomized kd-trees");
+    v.Num("seed", seed, "-", Bound::NonNegative(), "seed of the descriptor index's k-means++ centres");
   }
   bool IsValid(std::string* why) const;
 };

@@ -37,7 +37,6 @@ MatchResult Match3dMatcher::Match(const Submap& query, const Submap& match, cons
 // Paper §IV-A: correspondences -> Hough3D -> prior gate -> most voted -> ICP -> checks.
 Match3dResult Match3dMatcher::MatchFeatures(const SubmapFeatures& query, const SubmapFeatures& match,
                                             const UncertainPose& prior) const {
-  flann::seed_random(static_cast<unsigned>(config_.seed));  // as in ComputeSubmapFeatures: no history
   Match3dResult r;
   r.result.modality = "3d";
   r.result.T_query_match = prior.T;

@@ -151,10 +151,7 @@ void KeepFinite(const Cloud& detected, const pcl::PointCloud<pcl::ReferenceFrame
     f.descriptors.insert(f.descriptors.end(), shot[i].descriptor, shot[i].descriptor + kCshotSize);
   }
   if (f.keypoints->empty()) return;
-  const flann::Matrix<float> data(f.descriptors.data(), f.keypoints->size(), kCshotSize);
-  f.index = std::make_unique<DescriptorIndex>(data, flann::KDTreeIndexParams(config.features.flann_trees));
-  flann::seed_random(static_cast<unsigned>(config.seed));  // FLANN's randomized trees draw from rand()
-  f.index->buildIndex();
+  f.index = BuildDescriptorIndex(f.descriptors, f.keypoints->size(), config);
 }
 
 // The ICP copy: a coarser voxel of the feature cloud with its own normals.
@@ -212,10 +209,23 @@ void KeepPointsWithNormals(SubmapFeatures& f) {
 
 }  // namespace
 
+std::unique_ptr<DescriptorIndex> BuildDescriptorIndex(std::vector<float>& descriptors, size_t rows,
+                                                      const Match3dConfig& config) {
+  constexpr int kBranching = 32, kLeafMaxSize = 100;
+  const flann::Matrix<float> data(descriptors.data(), rows, kCshotSize);
+  auto index = std::make_unique<DescriptorIndex>(
+      data, flann::HierarchicalClusteringIndexParams(kBranching, flann::FLANN_CENTERS_KMEANSPP,
+                                                     config.features.flann_trees, kLeafMaxSize));
+  flann::seed_random(static_cast<unsigned>(config.seed));  // k-means++ draws from std::rand()
+  index->buildIndex();
+  return index;
+}
+
 SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const Match3dConfig& config) {
-  // FLANN draws from the process-global rand(): reseed, so that the features of a cloud never
-  // depend on what ran before (Match3d.FeaturesAndMatchAreRepeatable; the 4175-vs-4174-point
-  // ICP clouds that test once caught came from pcl::VoxelGrid, see Voxelize).
+  // The features of a cloud never depend on what ran before (Match3d.FeaturesAndMatchAreRepeatable).
+  // BOARD draws a random axis from the process-global std::rand() in degenerate neighbourhoods,
+  // so reseed it here (the index reseeds its own draws); the 4175-vs-4174-point ICP clouds that
+  // test once caught came from pcl::VoxelGrid (see Voxelize).
   flann::seed_random(static_cast<unsigned>(config.seed));
   auto f = std::make_shared<SubmapFeatures>();
   f->submap_id = submap_id;

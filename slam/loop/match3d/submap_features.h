@@ -29,7 +29,7 @@ struct SubmapFeatures {
   Cloud::Ptr keypoints;                          ///< keypoints with a finite descriptor [m]
   pcl::PointCloud<pcl::ReferenceFrame>::Ptr lrfs;  ///< BOARD frames, one per keypoint
   std::vector<float> descriptors;                ///< keypoints × kCshotSize, row-major [-]
-  std::unique_ptr<DescriptorIndex> index;        ///< FLANN randomized kd-trees over `descriptors`
+  std::unique_ptr<DescriptorIndex> index;        ///< FLANN k-means trees over `descriptors` (BuildDescriptorIndex)
   pcl::PointCloud<pcl::PointNormal>::Ptr icp_cloud;  ///< ICP voxel copy with normals [m]
   int detected_keypoints = 0;                    ///< before dropping NaN descriptors/LRFs
   std::string reason;                            ///< "no_keypoints" when unusable, else empty
@@ -37,6 +37,14 @@ struct SubmapFeatures {
 };
 
 using SubmapFeaturesPtr = std::shared_ptr<const SubmapFeatures>;
+
+/// The approximate index over `descriptors` (rows × kCshotSize, row-major; it must outlive the
+/// index): FLANN hierarchical k-means trees with k-means++ centres, config.features.flann_trees
+/// of them. Repeatable: the same descriptors give the same index in every build and process.
+/// (FLANN 1.9.2's randomized kd-trees are not: they shuffle with std::random_device, which no
+/// seed reaches, so their neighbours changed from one build to the next; issue 7.)
+std::unique_ptr<DescriptorIndex> BuildDescriptorIndex(std::vector<float>& descriptors, size_t rows,
+                                                      const Match3dConfig& config);
 
 /// Computes every feature of one submap cloud (given in the submap frame). Never throws on
 /// degenerate input: an empty or featureless cloud gives reason "no_keypoints".

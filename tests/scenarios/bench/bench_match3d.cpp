@@ -109,6 +109,29 @@ void GroundTruthCounters(benchmark::State& state, const slam::DescriptorMatches&
   state.counters["gt_right_correspondences"] = right;
   state.counters["gt_right_fraction"] = matches.correspondences->empty() ? 0.0 : double(right) / matches.correspondences->size();
   state.counters["gt_repeated_keypoints"] = repeated;
+  // Lowe's ratio test on exact 2-NN (brute force), which the matcher does not use: how many pass
+  // at 0.8 and how many of those are right.
+  const auto& dq = g_pair.query_features->descriptors;
+  const auto& dm = g_pair.match_features->descriptors;
+  int ratio_pass = 0, ratio_right = 0;
+  for (size_t i = 0; i < q.size(); ++i) {
+    double best = 1e30, second = 1e30;
+    int best_j = -1;
+    for (size_t j = 0; j < m.size(); ++j) {
+      double d2 = 0.0;
+      for (int k = 0; k < slam::kCshotSize; ++k) {
+        const double d = dq[i * slam::kCshotSize + k] - dm[j * slam::kCshotSize + k];
+        d2 += d * d;
+      }
+      if (d2 < best) second = best, best = d2, best_j = static_cast<int>(j);
+      else if (d2 < second) second = d2;
+    }
+    if (best_j < 0 || best > 0.8 * 0.8 * second) continue;
+    ++ratio_pass;
+    ratio_right += (in_query(best_j) - q[i].getVector3fMap().cast<double>()).norm() < kRightM;
+  }
+  state.counters["ratio08_matches"] = ratio_pass;
+  state.counters["ratio08_right"] = ratio_right;
   state.counters["gt_keypoints_in_overlap"] = seen;
 }
 

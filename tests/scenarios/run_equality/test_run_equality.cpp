@@ -2,10 +2,9 @@
 // strategy's back end the same submaps. Its per-strategy outputs must equal separate
 // `regolith slam` runs on the dataset it saved (--save-dataset); both times are printed
 // (measured, never asserted).
-// The strategies compared are none and kf. The 3D matcher is not repeatable between processes
-// yet (issue 7): in one of two runs of this test with 3d and both, the 3D loop poses of the run
-// and of `regolith slam` differed by 1.5e-5 m, in the other they were bit-equal, and a borderline
-// 3D decision could flip, which would make this test flaky rather than wrong.
+// All four strategies are compared. The 3D ones were left out until the 3D matcher became
+// repeatable between processes (issue 7: FLANN's randomized kd-trees seeded themselves from
+// std::random_device; the descriptor index is now hierarchical k-means trees with seeded centres).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -94,12 +93,12 @@ TEST(RunEquality, QuickLabRunEqualsSeparateSlamRunsOnTheSavedDataset) {
   const std::string cli = REGOLITH_CLI;
   ShellResult r;
   const double run_s = SecondsOf("timeout 1200 " + cli + " run " + std::string(REGOLITH_SOURCE_DIR) +
-                                     "/scenarios/lab.yaml --quick --strategies none,kf --save-dataset --out " + (out / "run").string(),
+                                     "/scenarios/lab.yaml --quick --strategies none,3d,kf,both --save-dataset --out " + (out / "run").string(),
                                  &r);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   double slam_s = 0.0;
   int accepted = 0;
-  for (const std::string strategy : {"none", "kf"}) {
+  for (const std::string strategy : {"none", "3d", "kf", "both"}) {
     SCOPED_TRACE(strategy);
     const fs::path slam = out / ("slam_" + strategy);
     slam_s += SecondsOf("timeout 1200 " + cli + " slam " + (out / "run/dataset").string() + " --matching " + strategy +
@@ -117,8 +116,8 @@ TEST(RunEquality, QuickLabRunEqualsSeparateSlamRunsOnTheSavedDataset) {
     for (std::string line; std::getline(rows, line);) accepted += Split(line).size() > 4 && Split(line)[4] == "1";
   }
   EXPECT_GT(accepted, 0) << "loops were closed, so the matchers' results are compared too";
-  std::printf("[ measured ] quick lab: regolith run (none + kf, one front end, rendering included) %.1f s; "
-              "2 separate regolith slam runs on the saved images %.1f s\n", run_s, slam_s);
+  std::printf("[ measured ] quick lab: regolith run (4 strategies, one front end, rendering included) %.1f s; "
+              "4 separate regolith slam runs on the saved images %.1f s\n", run_s, slam_s);
   fs::remove_all(out);
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <set>
 
 #include "slam/loop/match3d/correspondences.h"
@@ -202,6 +203,39 @@ namespace {
 // ICP cloud came from pcl::VoxelGrid (run on the already voxel-filtered cloud it returned
 // different points between calls, some 1e9 m away: 4175 vs 4174 points), which flipped
 // borderline 3D loops between runs (issue 7).
+/// The nearest neighbours found by an index built over `descriptors`, for every row of `queries`.
+std::vector<int> NeighboursOfABuild(std::vector<float> descriptors, size_t rows, std::vector<float> queries,
+                                    const Match3dConfig& config) {
+  const std::unique_ptr<DescriptorIndex> index = BuildDescriptorIndex(descriptors, rows, config);
+  const flann::Matrix<float> q(queries.data(), queries.size() / kCshotSize, kCshotSize);
+  std::vector<std::vector<size_t>> indices;
+  std::vector<std::vector<float>> dist2;
+  index->knnSearch(q, indices, dist2, 1, flann::SearchParams(config.flann_checks));
+  std::vector<int> nearest;
+  for (const auto& i : indices) nearest.push_back(i.empty() ? -1 : static_cast<int>(i[0]));
+  return nearest;
+}
+
+TEST(Match3d, TheDescriptorIndexGivesTheSameNeighboursInEveryBuild) {
+  // Random descriptors and a small search budget, so the approximate search is far from exact
+  // and any difference between two builds of the index shows. FLANN's randomized kd-trees
+  // (seeded from std::random_device) gave other neighbours in every build.
+  Match3dConfig config;
+  config.flann_checks = 32;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<float> descriptors(1500 * kCshotSize), queries(300 * kCshotSize);
+  for (float& d : descriptors) d = u(rng);
+  for (float& q : queries) q = u(rng);
+  const std::vector<int> first = NeighboursOfABuild(descriptors, 1500, queries, config);
+  for (int build = 1; build < 4; ++build) {
+    const std::vector<int> again = NeighboursOfABuild(descriptors, 1500, queries, config);
+    int differ = 0;
+    for (size_t i = 0; i < first.size(); ++i) differ += again[i] != first[i];
+    EXPECT_EQ(differ, 0) << "build " << build << ": " << differ << " of " << first.size() << " neighbours changed";
+  }
+}
+
 TEST(Match3d, FeaturesAndMatchAreRepeatable) {
   const Match3dConfig config;
   const Cloud::Ptr scene = RockyScene(3);
