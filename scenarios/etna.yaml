@@ -43,9 +43,9 @@ quick:                         # CI form: small terrain and images, the same pat
   lighting:
     - {from_s: 0,  sun_azimuth_deg: 135, sun_elevation_deg: 35}
     - {from_s: 70, sun_azimuth_deg: 150, sun_elevation_deg: 32}
-  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-16 with `regolith run --quick`:
-  # both recall 0.33 (3d 0.17, kf 0.33), RMSE pos none 0.066 / both 0.042 m; precision 1.00 for every modality.
+  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-17 with `regolith run --quick`:
+  # both recall 0.67 (3d 0.33, kf 0.50), RMSE pos none 0.066 / both 0.039 m; precision 1.00 for every modality.
   expect:
-    3d: {loop_precision: 1.0}  # no 3D recall floor: 3D recall varied between two builds (lab: 1 and 0 loops, issue 7)
+    3d: {loop_precision: 1.0}  # no 3D recall floor yet: 3D results were not repeatable before 32a4d5e (issue 7)
     kf: {loop_precision: 1.0, loop_recall_min: 0.3}
     both: {loop_precision: 1.0, loop_recall_min: 0.3, rmse_pos_below: none}
