@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "render_test_util.h"
@@ -200,6 +201,32 @@ TEST(FarFieldRender, RocksGoOnBeyondTheTilesEdge) {
   const int with = RockPixelsBeyondTheTile(30.0), without = RockPixelsBeyondTheTile(0.0);
   EXPECT_EQ(without, 0) << "without the ring's rocks none stands beyond the edge";
   EXPECT_GT(with, 200) << "rock pixels beyond the edge";
+}
+
+TEST(FarFieldRender, InactiveLanesMayHoldAnyRay) {
+  // Callers leave inactive lanes with whatever the last packet held (a sky pixel's 1e30 origin,
+  // NaN). Debian's Embree, assertions on, aborted on such a lane in its AVX2 hybrid kernels
+  // (`all(valid, ray.valid())`); RayScene hands Embree a harmless ray instead.
+  const terrain::Terrain t = SmallEtna();
+  const RayScene scene(t);
+  RayPacket16 rays{};
+  for (int i = 0; i < kPacketSize; ++i) {
+    const bool active = i == 3;
+    rays.ox[i] = active ? 0.0f : (i % 2 ? 8.7e29f : std::numeric_limits<float>::quiet_NaN());
+    rays.oy[i] = active ? 0.0f : -8.8e29f;
+    rays.oz[i] = active ? 10.0f : 7.2e28f;
+    rays.dx[i] = 0.0f, rays.dy[i] = 0.0f, rays.dz[i] = active ? -1.0f : std::numeric_limits<float>::infinity();
+    rays.tnear[i] = 1e-3f, rays.tfar[i] = 1e30f;
+    rays.valid[i] = active ? -1 : 0;
+  }
+  uint8_t occluded[kPacketSize];
+  scene.Occluded16(rays, occluded, true);
+  for (int i = 0; i < kPacketSize; ++i) EXPECT_EQ(occluded[i], i == 3 ? 1 : 0) << "lane " << i;
+  for (int i = 0; i < kPacketSize; ++i) rays.valid[i] = 0;  // a packet of sky pixels only
+  scene.Occluded16(rays, occluded, true);
+  HitPacket16 hits;
+  scene.Intersect16(rays, &hits, false);
+  for (int i = 0; i < kPacketSize; ++i) EXPECT_EQ(hits.semantic[i], 0) << "lane " << i;
 }
 
 TEST(SkyRadiance, HasTheHorizonRatioAndGivesAHorizontalSurfaceTheAmbientIrradiance) {
