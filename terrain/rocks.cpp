@@ -64,8 +64,7 @@ float PrototypeHeight(const Mesh& mesh) {
   return top;
 }
 
-}  // namespace
-
+/// Lowest ground under a footprint: its centre and 8 points on a circle of `radius` [m].
 double LowestGroundUnder(const std::function<double(double, double)>& ground, double x, double y, double radius) {
   double lowest = ground(x, y);
   for (int i = 0; i < 8; ++i) {
@@ -74,6 +73,8 @@ double LowestGroundUnder(const std::function<double(double, double)>& ground, do
   }
   return lowest;
 }
+
+}  // namespace
 
 RockInstance ShapeRock(const RockConfig& config, const std::vector<Mesh>& prototypes, double diameter_m,
                        double radius_m, double x, double y, const std::function<double(double, double)>& ground,

@@ -43,9 +43,6 @@ Mesh MakeRockPrototype(const RockConfig& config, uint64_t seed, int index);
 /// (P..2P-1) for rocks of at least detailed_diameter_m, which are few but seen up close.
 std::vector<Mesh> MakeRockPrototypes(const RockConfig& config, uint64_t seed);
 
-/// Lowest ground under a footprint: its centre and 8 points on a circle of radius_m [m].
-double LowestGroundUnder(const std::function<double(double, double)>& ground, double x, double y, double radius_m);
-
 /// One rock of the given diameter standing at (x, y) on `ground` (world height at (x, y) [m]): its
 /// shape, height, orientation and albedo drawn from `rng` (in this order: prototype, height scale,
 /// yaw, tilt, tilt axis, albedo), its lowest point `burial`·height below the lowest ground within
