@@ -37,7 +37,7 @@ std::vector<sim::GroundTruthState> GroundTruthStates(const sim::Trajectory& traj
   states.reserve(imu.size());
   for (const auto& m : imu) {
     const sim::BodyState b = trajectory.At(m.t_ns);
-    states.push_back({m.t_ns, b.T_world_body, b.v_world, m.gyro_bias, m.accel_bias});
+    states.push_back({m.t_ns, b.T_world_body, b.v_world, m.gyro_bias, m.accel_bias, b.omega_body});
   }
   return states;
 }

@@ -39,6 +39,19 @@ std::string TbsBlock(const Eigen::Isometry3d& T_body_sensor) {
   return s.str();
 }
 
+/// IMU states moved to the declared body B (the IMU at T_B_imu): T_world_B = T_world_imu·T_imu_B,
+/// and B's origin moves with v_B = v_imu + R_world_imu·(ω_imu × p_imu_B).
+std::vector<GroundTruthState> InDeclaredBody(std::vector<GroundTruthState> states, const Eigen::Isometry3d& T_body_imu) {
+  const Eigen::Isometry3d T_imu_body = T_body_imu.inverse();
+  for (GroundTruthState& s : states) {
+    const Eigen::Matrix3d R_world_imu = s.T_world_body.linear();
+    s.v_world += R_world_imu * s.omega_body.cross(T_imu_body.translation());
+    s.omega_body = T_body_imu.linear() * s.omega_body;
+    s.T_world_body = s.T_world_body * T_imu_body;
+  }
+  return states;
+}
+
 void WritePng(const std::string& path, const cv::Mat& image) {
   if (image.empty() || image.type() != CV_8UC1) {
     throw std::invalid_argument(path + ": expected a non-empty CV_8UC1 image");
@@ -50,10 +63,12 @@ void WritePng(const std::string& path, const cv::Mat& image) {
 
 }  // namespace
 
-std::string CameraSensorYaml(const StereoRigConfig& rig, int cam, double rate_hz) {
+std::string CameraSensorYaml(const StereoRigConfig& rig, int cam, double rate_hz, const Eigen::Isometry3d& T_body_imu) {
   const PinholeCamera k = rig.Camera();
-  const Eigen::Isometry3d T_body_cam =
+  // The rig's "body" is the simulation's, the IMU.
+  const Eigen::Isometry3d T_imu_cam =
       cam == 0 ? rig.T_body_left() : rig.T_body_left() * rig.T_right_left().inverse();
+  const Eigen::Isometry3d T_body_cam = T_body_imu * T_imu_cam;
   std::ostringstream s;
   s << "# General sensor definitions.\n"
     << "sensor_type: camera\n"
@@ -80,7 +95,7 @@ std::string ImuSensorYaml(const ImuConfig& imu) {
     << "sensor_type: imu\n"
     << "comment: regolith simulated IMU (ADIS16448-class noise model)\n\n"
     << "# Sensor extrinsics wrt. the body-frame.\n"
-    << TbsBlock(Eigen::Isometry3d::Identity())
+    << TbsBlock(imu.dataset_body.T_body_imu())
     << "rate_hz: " << FormatExact(imu.rate_hz) << "\n\n"
     << "# inertial sensor noise model parameters (static)\n"
     << "gyroscope_noise_density: " << FormatExact(imu.gyro_noise_density)
@@ -96,11 +111,11 @@ std::string ImuSensorYaml(const ImuConfig& imu) {
 
 EurocWriter::EurocWriter(const std::string& dir, const StereoRigConfig& rig, double camera_rate_hz,
                          const ImuConfig& imu)
-    : mav0_((fs::path(dir) / "mav0").string()) {
+    : mav0_((fs::path(dir) / "mav0").string()), T_body_imu_(imu.dataset_body.T_body_imu()) {
   for (int cam = 0; cam < 2; ++cam) {
     const std::string cam_dir = mav0_ + "/cam" + std::to_string(cam);
     MakeDirs(cam_dir + "/data");
-    WriteText(cam_dir + "/sensor.yaml", CameraSensorYaml(rig, cam, camera_rate_hz));
+    WriteText(cam_dir + "/sensor.yaml", CameraSensorYaml(rig, cam, camera_rate_hz, T_body_imu_));
     cam_csv_[cam].open(cam_dir + "/data.csv");
     if (!cam_csv_[cam]) throw std::runtime_error(cam_dir + "/data.csv: cannot open for writing");
     cam_csv_[cam] << "#timestamp [ns],filename\n";
@@ -110,10 +125,14 @@ EurocWriter::EurocWriter(const std::string& dir, const StereoRigConfig& rig, dou
   MakeDirs(mav0_ + "/state_groundtruth_estimate0");
   WriteText(mav0_ + "/state_groundtruth_estimate0/sensor.yaml",
             "# Sensor extrinsics wrt. the body-frame.\nsensor_type: visual-inertial\n"
-            "comment: regolith exact ground truth of the body (IMU) frame, from the trajectory "
-            "spline; biases are the simulated true biases.\n\n" +
+            "comment: regolith exact ground truth of the body frame (see body.yaml), from the "
+            "trajectory spline; biases are the simulated true biases of imu0.\n\n" +
                 TbsBlock(Eigen::Isometry3d::Identity()));
-  WriteText(mav0_ + "/body.yaml", "# Body frame definition\ncomment: The body frame is the IMU frame (imu0).\n");
+  WriteText(mav0_ + "/body.yaml",
+            T_body_imu_.matrix() == Eigen::Matrix4d::Identity()
+                ? "# Body frame definition\ncomment: The body frame is the IMU frame (imu0).\n"
+                : "# Body frame definition\ncomment: A declared body frame; imu0/sensor.yaml's T_BS gives "
+                  "the IMU in it. Ground truth is of this body.\n");
 }
 
 std::array<std::string, 2> EurocWriter::AddStereoFrame(int64_t t_ns, const cv::Mat& left,
@@ -150,7 +169,7 @@ void EurocWriter::WriteImu(const std::vector<ImuMeasurement>& samples) const {
 }
 
 void EurocWriter::WriteGroundTruth(const std::vector<GroundTruthState>& states) const {
-  WriteEurocGroundTruthCsv(mav0_ + "/state_groundtruth_estimate0/data.csv", states);
+  WriteEurocGroundTruthCsv(mav0_ + "/state_groundtruth_estimate0/data.csv", InDeclaredBody(states, T_body_imu_));
 }
 
 void EurocWriter::WriteTimestamps(const std::string& path) const {

@@ -13,6 +13,9 @@ struct GroundTruthState {
   Eigen::Vector3d v_world = Eigen::Vector3d::Zero();     ///< [m/s]
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();   ///< [rad/s]
   Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();  ///< [m/s²]
+  /// Angular velocity in the body frame [rad/s]. Not a column of the file: it moves the velocity
+  /// to another origin when a dataset declares its own body frame (DatasetBodyFrame).
+  Eigen::Vector3d omega_body = Eigen::Vector3d::Zero();
 };
 
 /// EuRoC state_groundtruth_estimate0/data.csv: t [ns], p, q (w, x, y, z), v, b_w, b_a.

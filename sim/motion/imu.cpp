@@ -15,6 +15,18 @@ const Eigen::Vector3d& GravityWorld() {
   return g;
 }
 
+Eigen::Isometry3d DatasetBodyFrame::T_body_imu() const {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = (Eigen::AngleAxisd(imu_yaw_rad, Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(imu_pitch_rad, Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(imu_roll_rad, Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  T.translation() = imu_position_m;
+  return T;
+}
+
+bool DatasetBodyFrame::IsValid(std::string* why) const { return terrain::config::Validate(*this, why); }
+
 bool ImuConfig::IsValid(std::string* why) const { return terrain::config::Validate(*this, why); }
 
 std::vector<ImuMeasurement> SimulateImu(const Trajectory& trajectory, const ImuConfig& config,

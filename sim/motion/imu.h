@@ -1,6 +1,7 @@
 #pragma once
 // IMU from the trajectory's analytic derivatives, Kalibr noise model. DESIGN.md §4 sim/.
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -9,6 +10,29 @@
 #include "sim/motion/trajectory.h"
 
 namespace regolith::sim {
+
+/// The body frame B that a written dataset declares. The simulation itself has body = IMU
+/// (DESIGN.md §3); real rigs often declare another body (a base plate, a survey prism) and give
+/// the IMU's pose in it. With a non-identity pose the EuRoC tree carries imu0's T_BS = T_B_imu,
+/// each camera's T_BS = T_B_imu·T_imu_cam, and the ground truth of B (pose and velocity of B's
+/// origin); the IMU samples are the same. Readers must undo it (slam/io does). Identity = EuRoC's
+/// own choice and the default.
+struct DatasetBodyFrame {
+  Eigen::Vector3d imu_position_m = Eigen::Vector3d::Zero();  ///< IMU origin in B [m]
+  double imu_roll_rad = 0.0;   ///< R_B_imu = Rz(yaw)·Ry(pitch)·Rx(roll) [rad]
+  double imu_pitch_rad = 0.0;  ///< [rad]
+  double imu_yaw_rad = 0.0;    ///< [rad]
+  Eigen::Isometry3d T_body_imu() const;  ///< T_B_imu
+  bool IsValid(std::string* why) const;  ///< = config::Validate
+  template <class V>
+  void VisitFields(V& v) {
+    using terrain::config::Bound;
+    v.Vec("imu_position_m", imu_position_m, "m", "IMU origin in the dataset's declared body frame (EuRoC imu0 T_BS)");
+    v.Angle("imu_roll_deg", imu_roll_rad, Bound::Closed(-180.0, 180.0), "IMU roll in the declared body frame");
+    v.Angle("imu_pitch_deg", imu_pitch_rad, Bound::Closed(-90.0, 90.0), "IMU pitch in the declared body frame");
+    v.Angle("imu_yaw_deg", imu_yaw_rad, Bound::Closed(-180.0, 180.0), "IMU yaw in the declared body frame");
+  }
+};
 
 struct ImuConfig {
   double rate_hz = 200.0;                        ///< sample rate [Hz]
@@ -19,6 +43,7 @@ struct ImuConfig {
   Eigen::Vector3d gyro_bias_init = Eigen::Vector3d::Zero();   ///< [rad/s]
   Eigen::Vector3d accel_bias_init = Eigen::Vector3d::Zero();  ///< [m/s²]
   bool noise = true;                             ///< false: exact values plus the initial biases
+  DatasetBodyFrame dataset_body;                 ///< body frame of written datasets (not of the simulation)
   template <class V>
   void VisitFields(V& v) {
     using terrain::config::Bound;
@@ -30,6 +55,7 @@ struct ImuConfig {
     v.Vec("gyro_bias_init", gyro_bias_init, "rad/s", "gyroscope bias at t = 0");
     v.Vec("accel_bias_init", accel_bias_init, "m/s^2", "accelerometer bias at t = 0");
     v.Flag("noise", noise, "false: exact values plus the initial biases");
+    v.Sub("dataset_body", dataset_body);
   }
   bool IsValid(std::string* why) const;  ///< = config::Validate
 };

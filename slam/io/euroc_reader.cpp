@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "slam/io/body_frame.h"
 #include "slam/io/csv.h"
 #include "slam/io/stereo_rectification.h"
 #include "slam/io/time_stamp.h"
@@ -153,7 +154,7 @@ EurocDataset EurocDataset::Open(const std::string& dir) {
   d.imu_coverage_issue_ = ImuCoverage(d.imu_, d.frames_.front().t_ns, d.frames_.back().t_ns, period_ns,
                                       d.mav0_ + "/imu0/data.csv");
   const std::string gt = d.mav0_ + "/state_groundtruth_estimate0/data.csv";
-  if (fs::exists(gt)) d.ground_truth_ = ReadGroundTruth(gt);
+  if (fs::exists(gt)) d.ground_truth_ = GroundTruthOfImu(ReadGroundTruth(gt), d.imu_noise_.T_body_imu);
   return d;
 }
 

@@ -35,9 +35,11 @@ struct EurocImuNoise {
   Eigen::Isometry3d T_body_imu = Eigen::Isometry3d::Identity();
 };
 
+/// Ground truth of the SLAM's body, the IMU: the file's body poses moved by imu0's T_BS
+/// (body_frame.h) when that is not the identity.
 struct GroundTruthPose {
   int64_t t_ns = 0;
-  Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_world_body = Eigen::Isometry3d::Identity();  ///< body = IMU
   Eigen::Vector3d v_world = Eigen::Vector3d::Zero();     ///< [m/s] (0 if the file has no velocity)
   Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();   ///< [rad/s]
   Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();  ///< [m/s²]

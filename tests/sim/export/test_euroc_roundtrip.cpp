@@ -15,6 +15,7 @@
 #include "sim/export/euroc_writer.h"
 #include "sim/export/orbslam_settings.h"
 #include "slam/io/euroc_reader.h"
+#include "tests/sim/motion/motion_test_util.h"
 
 namespace regolith::sim {
 namespace {
@@ -118,6 +119,63 @@ std::string ReadText(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// A dataset that declares its own body frame B (the IMU 0.35 m off it, turned 90° in yaw and
+// tilted): the files say so (imu0 T_BS, camera T_BS, ground truth of B), and the reader gives the
+// SLAM the IMU's frame back: the rig's camera pose in the IMU and the IMU's own exact states.
+TEST(EurocRoundTrip, DeclaredBodyFrameIsUndoneByTheReader) {
+  const std::string dir = TempDir("euroc_body");
+  const StereoRigConfig rig = SmallRig();
+  ImuConfig imu_config;
+  imu_config.dataset_body.imu_position_m = Eigen::Vector3d(0.2, -0.25, 0.15);
+  imu_config.dataset_body.imu_roll_rad = 0.2;
+  imu_config.dataset_body.imu_pitch_rad = -0.3;
+  imu_config.dataset_body.imu_yaw_rad = M_PI / 2;
+  const Eigen::Isometry3d T_body_imu = imu_config.dataset_body.T_body_imu();
+  const terrain::Heightfield ground = motion_test::MakeGround(motion_test::Undulating);
+  const Trajectory trajectory(motion_test::RealisticPath(), ground);
+  std::vector<GroundTruthState> truth;  // of the IMU, at 200 Hz over the first 12 s (line, arc)
+  for (int64_t t_ns = 0; t_ns <= 12000000000LL; t_ns += 5000000LL) {
+    const BodyState b = trajectory.At(t_ns);
+    truth.push_back({t_ns, b.T_world_body, b.v_world, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), b.omega_body});
+  }
+  {
+    EurocWriter writer(dir, rig, 10.0, imu_config);
+    cv::Mat image(rig.height, rig.width, CV_8UC1, cv::Scalar(128));
+    writer.AddStereoFrame(0, image, image);
+    writer.AddStereoFrame(100000000LL, image, image);
+    std::vector<ImuMeasurement> imu(truth.size());
+    for (size_t k = 0; k < truth.size(); ++k) imu[k].t_ns = truth[k].t_ns;
+    writer.WriteImu(imu);
+    writer.WriteGroundTruth(truth);
+  }
+  // What the files say: B, not the IMU.
+  const slam::io::EurocCamera cam0 = slam::io::ReadEurocCameraYaml(dir + "/mav0/cam0/sensor.yaml");
+  EXPECT_LT((cam0.T_body_cam.matrix() - (T_body_imu * rig.T_body_left()).matrix()).norm(), 1e-12);
+  EXPECT_LT((slam::io::ReadEurocImuYaml(dir + "/mav0/imu0/sensor.yaml").T_body_imu.matrix() - T_body_imu.matrix()).norm(),
+            1e-15);
+  const std::string csv = ReadText(dir + "/mav0/state_groundtruth_estimate0/data.csv");
+  const Eigen::Vector3d p_body0 = (truth[0].T_world_body * T_body_imu.inverse()).translation();
+  EXPECT_NE(csv.find("\n0," + FormatExact(p_body0.x()) + ","), std::string::npos) << "the file holds B's position";
+  EXPECT_GT((p_body0 - truth[0].T_world_body.translation()).norm(), 0.3);
+
+  // What the reader gives the SLAM: the IMU.
+  const slam::io::EurocDataset data = slam::io::EurocDataset::Open(dir);
+  EXPECT_LT((data.calibration().T_body_cam.matrix() - rig.T_body_left().matrix()).norm(), 1e-12);
+  ASSERT_EQ(data.ground_truth().size(), truth.size());
+  double worst_velocity = 0.0, fastest_lever = 0.0;
+  for (size_t k = 0; k < truth.size(); ++k) {
+    SCOPED_TRACE(k);
+    const auto& g = data.ground_truth()[k];
+    EXPECT_LT((g.T_world_body.matrix() - truth[k].T_world_body.matrix()).norm(), 1e-12);
+    worst_velocity = std::max(worst_velocity, (g.v_world - truth[k].v_world).norm());
+    const Eigen::Vector3d lever = truth[k].omega_body.cross(T_body_imu.inverse().translation());
+    fastest_lever = std::max(fastest_lever, lever.norm());
+  }
+  // ω from differences of the orientation at 200 Hz: ~1 % of ω under the ride vibration.
+  EXPECT_LT(worst_velocity, 5e-4);
+  EXPECT_GT(fastest_lever, 0.02) << "the path turns: the lever-arm velocity is not negligible";
 }
 
 // Genuine EuRoC sensor.yaml files have no "%YAML:1.0" line, so yaml-cpp/PyYAML readers take them

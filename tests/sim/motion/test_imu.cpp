@@ -143,5 +143,30 @@ TEST(Imu, InvalidConfigThrowsNamingTheField) {
   EXPECT_NE(why.find("gyro_random_walk"), std::string::npos) << why;
 }
 
+// The declared body frame of written datasets: R_B_imu = Rz(yaw)·Ry(pitch)·Rx(roll), position as
+// given, identity by default.
+TEST(DatasetBodyFrame, AnglesFollowTheZyxConvention) {
+  DatasetBodyFrame f;
+  EXPECT_EQ(f.T_body_imu().matrix(), Eigen::Matrix4d::Identity());
+  f.imu_position_m = Eigen::Vector3d(0.1, -0.2, 0.3);
+  f.imu_yaw_rad = M_PI / 2;
+  EXPECT_LT((f.T_body_imu().linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-12);
+  EXPECT_EQ(f.T_body_imu().translation(), f.imu_position_m);
+  f.imu_yaw_rad = 0.0;
+  f.imu_pitch_rad = M_PI / 6;
+  EXPECT_LT((f.T_body_imu().linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d(std::sqrt(0.75), 0, -0.5)).norm(), 1e-12);
+  f.imu_pitch_rad = 0.0;
+  f.imu_roll_rad = M_PI / 2;
+  EXPECT_LT((f.T_body_imu().linear() * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  // Roll is applied first: roll 90° then yaw 90° takes y to z, and x to y.
+  f.imu_yaw_rad = M_PI / 2;
+  EXPECT_LT((f.T_body_imu().linear() * Eigen::Vector3d::UnitY() - Eigen::Vector3d::UnitZ()).norm(), 1e-12);
+  EXPECT_LT((f.T_body_imu().linear() * Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitY()).norm(), 1e-12);
+  std::string why;
+  f.imu_pitch_rad = 2.0;  // beyond ±90°
+  EXPECT_FALSE(f.IsValid(&why));
+  EXPECT_NE(why.find("imu_pitch_deg"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace regolith::sim
