@@ -50,6 +50,7 @@ struct Match3dConfig {
   double max_descriptor_dist2 = 0.25;  ///< squared L2 distance of a CSHOT correspondence, at most [-]
   int flann_checks = 256;              ///< leaves visited per approximate query [-]
   bool exact_search = false;           ///< exact kd-tree instead of FLANN (baseline; slow) [-]
+  bool guided = false;                 ///< nearest descriptor only among keypoints the prior allows (guided_correspondences.h) [-]
   int min_correspondences = 8;         ///< fewer descriptor matches: too_few_correspondences [-]
   double hough_bin_m = 0.3;            ///< Hough3DGrouping bin size (and its RANSAC inlier threshold) [m]
   double hough_threshold = 5.0;        ///< Hough3DGrouping minimum votes of a cluster [-]
@@ -73,6 +74,7 @@ struct Match3dConfig {
     v.Num("max_descriptor_dist2", max_descriptor_dist2, "-", Bound::Positive(), "squared CSHOT distance of a match");
     v.Num("flann_checks", flann_checks, "-", Bound::Closed(1, 1e6), "FLANN leaves checked per query");
     v.Flag("exact_search", exact_search, "exact kd-tree descriptor search (slow baseline)");
+    v.Flag("guided", guided, "nearest descriptor only among keypoints that the prior puts within its chi2(3) gate");
     v.Num("min_correspondences", min_correspondences, "-", Bound::Closed(3, 1e6), "minimum descriptor matches");
     v.Num("hough_bin_m", hough_bin_m, "m", Bound::Positive(), "Hough3DGrouping bin size");
     v.Num("hough_threshold", hough_threshold, "-", Bound::Positive(), "Hough3DGrouping minimum votes");

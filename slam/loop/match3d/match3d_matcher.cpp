@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "slam/loop/match3d/correspondences.h"
+#include "slam/loop/match3d/guided_correspondences.h"
 #include "slam/loop/match3d/hypotheses.h"
 
 namespace regolith::slam {
@@ -44,7 +45,8 @@ Match3dResult Match3dMatcher::MatchFeatures(const SubmapFeatures& query, const S
   r.query_keypoints = static_cast<int>(query.size());
   r.match_keypoints = static_cast<int>(match.size());
   if (query.size() == 0 || match.size() == 0) return Rejected(r, "no_keypoints");
-  const DescriptorMatches matches = MatchDescriptors(query, match, config_, config_.exact_search);
+  const DescriptorMatches matches = config_.guided ? MatchDescriptorsGuided(query, match, prior, config_)
+                                                  : MatchDescriptors(query, match, config_, config_.exact_search);
   r.correspondences = static_cast<int>(matches.correspondences->size());
   if (r.correspondences < config_.min_correspondences) return Rejected(r, "too_few_correspondences");
   std::vector<Hypothesis> hypotheses = GroupCorrespondences(query, match, matches.correspondences, config_);

@@ -16,6 +16,7 @@
 #include "scenarios/scenario_yaml.h"
 #include "scenarios/simulate.h"
 #include "slam/loop/match3d/correspondences.h"
+#include "slam/loop/match3d/guided_correspondences.h"
 #include "slam/loop/match3d/match3d_matcher.h"
 
 namespace regolith {
@@ -162,6 +163,21 @@ void BM_Match3dPair(benchmark::State& state) {
   state.counters["accepted_with_true_prior"] = r_gt.result.accepted ? 1 : 0;
 }
 
+// The same pair with correspondences guided by the prior (match3d.guided): the ground-truth
+// counters of the guided matches, and whether the guided matcher closes the pair.
+void BM_Match3dPairGuided(benchmark::State& state) {
+  slam::Match3dConfig config = g_pair.config;
+  config.guided = true;
+  const slam::Match3dMatcher matcher(config);
+  slam::Match3dResult r;
+  for (auto _ : state) {
+    r = matcher.MatchFeatures(*g_pair.query_features, *g_pair.match_features, g_pair.prior);
+    benchmark::DoNotOptimize(r);
+  }
+  PairCounters(state, r);
+  GroundTruthCounters(state, slam::MatchDescriptorsGuided(*g_pair.query_features, *g_pair.match_features, g_pair.prior, config));
+}
+
 // The same pair with an exact kd-tree: the baseline. ratio = exact time / approximate time,
 // the approximate time measured here in the same run.
 void BM_Match3dPairExactSearch(benchmark::State& state) {
@@ -204,6 +220,7 @@ void BM_Match3dShotRadius(benchmark::State& state) {
 
 BENCHMARK(BM_Match3dSubmapFeatures)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_Match3dPair)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_Match3dPairGuided)->Unit(benchmark::kMillisecond)->Iterations(5);
 BENCHMARK(BM_Match3dPairExactSearch)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Match3dShotRadius)->Unit(benchmark::kMillisecond)->Iterations(1)->Arg(25)->Arg(40)->Arg(60)->Arg(80);
 
