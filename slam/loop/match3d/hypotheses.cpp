@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace regolith::slam {
 
@@ -51,6 +52,13 @@ void GateByPrior(const UncertainPose& prior, const Match3dConfig& config, std::v
     h.mahalanobis2 = xi.dot(ldlt.solve(xi));
     h.consistent = std::isfinite(h.mahalanobis2) && h.mahalanobis2 <= threshold;
   }
+}
+
+double RefinedMahalanobis2(const UncertainPose& prior, const UncertainPose& refined) {
+  const Matrix6d cov = prior.cov + refined.cov;
+  const Vector6d xi = Ominus(refined.T, prior.T);
+  const double m2 = xi.dot(Eigen::LDLT<Matrix6d>(0.5 * (cov + cov.transpose())).solve(xi));
+  return std::isfinite(m2) ? m2 : std::numeric_limits<double>::infinity();
 }
 
 // F(x) = P(3, x/2) = 1 − e^{−x/2}·(1 + x/2 + x²/8) for 6 degrees of freedom.

@@ -26,6 +26,11 @@ std::vector<Hypothesis> GroupCorrespondences(const SubmapFeatures& query, const 
 /// Fills mahalanobis2 and consistent of every hypothesis.
 void GateByPrior(const UncertainPose& prior, const Match3dConfig& config, std::vector<Hypothesis>* hypotheses);
 
+/// ξᵀ(Σ_prior + Σ_refined)⁻¹ξ with ξ = Log(T_prior⁻¹·T_refined): the refined (ICP) pose against
+/// the prior, as two independent estimates of one transform. ICP can slide far from the
+/// hypothesis that passed the gate (on a flat floor with few rocks), so the result is gated again.
+double RefinedMahalanobis2(const UncertainPose& prior, const UncertainPose& refined);
+
 /// The p-quantile of the χ² distribution with 6 degrees of freedom (closed-form CDF, bisection).
 double ChiSquare6Quantile(double p);
 

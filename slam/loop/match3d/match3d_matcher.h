@@ -1,9 +1,10 @@
 #pragma once
 // Loop closing by 3D structure (paper §IV-A, DESIGN.md §4 loop/match3d): CSHOT correspondences
 // of curvature keypoints -> Hough3D hypotheses -> χ² gate against the graph prior -> the most
-// voted consistent one refined by ICP, accepted on fitness and overlap. Rejection reasons:
-// no_keypoints, too_few_correspondences, no_cluster, prior_inconsistent, icp_not_converged,
-// icp_fitness, low_overlap.
+// voted consistent one refined by ICP, accepted on fitness, overlap and the refined pose's
+// consistency with the prior. Rejection reasons: no_keypoints, too_few_correspondences,
+// no_cluster, prior_inconsistent, icp_not_converged, low_overlap, icp_fitness,
+// icp_prior_inconsistent.
 #include <memory>
 #include <string>
 
@@ -23,6 +24,7 @@ struct Match3dResult {
   int consistent = 0;         ///< hypotheses inside the prior gate
   int votes = 0;              ///< votes of the chosen hypothesis
   double mahalanobis2 = 0.0;  ///< of the chosen hypothesis [-]
+  double icp_mahalanobis2 = 0.0;  ///< of the ICP result against the prior (RefinedMahalanobis2) [-]
   IcpResult icp;
 };
 

@@ -110,6 +110,25 @@ TEST(Match3d, WrongPriorIsPriorInconsistent) {
   EXPECT_TRUE(r.result.cov.allFinite() && r.result.T_query_match.matrix().allFinite());
 }
 
+// A loose hypothesis gate (σ 0.5 m) lets the Hough pose of a prior 0.6 m off through; ICP then
+// lands on the true pose, 0.6 m from a prior that claims 5 cm: gated again, it is rejected.
+TEST(Match3d, AnIcpResultFarFromAConfidentPriorIsRejected) {
+  Match3dConfig config;
+  config.hypothesis_sigma_m = 0.5;
+  const Pair pair = MovedPair(config);
+  const Match3dMatcher matcher(config);
+  const Eigen::Isometry3d off = pair.T_query_match * Pose(0.6, 0.0, 0.0, 0.0);
+  const Match3dResult r = matcher.MatchFeatures(*pair.query, *pair.match, Prior(off, 0.01, 0.05));
+  EXPECT_FALSE(r.result.accepted);
+  EXPECT_EQ(r.result.reason, "icp_prior_inconsistent") << "hypotheses " << r.hypotheses << ", consistent " << r.consistent;
+  ExpectPoseNear(pair.T_query_match, r.icp.T_query_match, 1.0 * kDeg, 0.05, "ICP found the true pose");
+  EXPECT_GT(r.icp_mahalanobis2, ChiSquare6Quantile(config.prior_quantile));
+  // The same prior at the truth: accepted, and its refined pose is well inside the gate.
+  const Match3dResult ok = matcher.MatchFeatures(*pair.query, *pair.match, Prior(pair.T_query_match, 0.01, 0.05));
+  EXPECT_TRUE(ok.result.accepted) << ok.result.reason;
+  EXPECT_LT(ok.icp_mahalanobis2, 3.0);
+}
+
 TEST(Match3d, NoOverlapIsRejectedWithAReason) {
   const Match3dConfig config;
   const SubmapFeaturesPtr a = ComputeSubmapFeatures(0, *RockyScene(21), config);
@@ -119,7 +138,7 @@ TEST(Match3d, NoOverlapIsRejectedWithAReason) {
   EXPECT_FALSE(r.result.accepted) << "two different rock fields (fitness " << r.icp.fitness_m << ", overlap "
                                   << r.icp.overlap << ", votes " << r.votes << ")";
   const std::set<std::string> reasons{"too_few_correspondences", "no_cluster", "prior_inconsistent",
-                                      "icp_not_converged", "icp_fitness", "low_overlap"};
+                                      "icp_not_converged", "icp_fitness", "low_overlap", "icp_prior_inconsistent"};
   EXPECT_TRUE(reasons.count(r.result.reason)) << "reason '" << r.result.reason << "'";
 }
 
