@@ -1,5 +1,7 @@
 #include "slam/loop/match3d/guided_correspondences.h"
 
+#include "slam/loop/match3d/chi_square.h"
+
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include <algorithm>
@@ -82,18 +84,6 @@ DescriptorMatches MatchDescriptorsGuided(const SubmapFeatures& query, const Subm
     if (best <= config.max_descriptor_dist2) out.correspondences->emplace_back(best_j, static_cast<int>(i), best);
   }
   return out;
-}
-
-// F(x) = erf(√(x/2)) − √(2x/π)·e^{−x/2} for 3 degrees of freedom.
-double ChiSquare3Quantile(double p) {
-  auto cdf = [](double x) { return std::erf(std::sqrt(0.5 * x)) - std::sqrt(2.0 * x / M_PI) * std::exp(-0.5 * x); };
-  double lo = 0.0, hi = 1.0;
-  while (cdf(hi) < p && hi < 1e6) hi *= 2.0;
-  for (int i = 0; i < 100; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (cdf(mid) < p ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
 }
 
 }  // namespace regolith::slam

@@ -11,6 +11,7 @@
 // dropped here are those that could only have voted for rejected hypotheses, up to the
 // difference between a per-point and a 6-dof gate.
 #include "slam/common/se3.h"
+#include "slam/loop/match3d/chi_square.h"
 #include "slam/loop/match3d/correspondences.h"
 
 namespace regolith::slam {
@@ -23,8 +24,5 @@ DescriptorMatches MatchDescriptorsGuided(const SubmapFeatures& query, const Subm
 /// Covariance [m²] of T·p_match under the prior (first order, right perturbation): J Σ Jᵀ with
 /// J = R·[−[p]×, I]. The gate adds hypothesis_sigma_m² on the diagonal.
 Eigen::Matrix3d PointCovarianceUnderPrior(const UncertainPose& prior, const Eigen::Vector3d& p_match);
-
-/// The p-quantile of the χ² distribution with 3 degrees of freedom (closed-form CDF, bisection).
-double ChiSquare3Quantile(double p);
 
 }  // namespace regolith::slam

@@ -61,16 +61,4 @@ double RefinedMahalanobis2(const UncertainPose& prior, const UncertainPose& refi
   return std::isfinite(m2) ? m2 : std::numeric_limits<double>::infinity();
 }
 
-// F(x) = P(3, x/2) = 1 − e^{−x/2}·(1 + x/2 + x²/8) for 6 degrees of freedom.
-double ChiSquare6Quantile(double p) {
-  auto cdf = [](double x) { return 1.0 - std::exp(-0.5 * x) * (1.0 + 0.5 * x + x * x / 8.0); };
-  double lo = 0.0, hi = 1.0;
-  while (cdf(hi) < p && hi < 1e6) hi *= 2.0;
-  for (int i = 0; i < 100; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (cdf(mid) < p ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 }  // namespace regolith::slam

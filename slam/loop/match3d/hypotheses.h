@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "slam/common/se3.h"
+#include "slam/loop/match3d/chi_square.h"
 #include "slam/loop/match3d/correspondences.h"
 
 namespace regolith::slam {
@@ -30,8 +31,5 @@ void GateByPrior(const UncertainPose& prior, const Match3dConfig& config, std::v
 /// the prior, as two independent estimates of one transform. ICP can slide far from the
 /// hypothesis that passed the gate (on a flat floor with few rocks), so the result is gated again.
 double RefinedMahalanobis2(const UncertainPose& prior, const UncertainPose& refined);
-
-/// The p-quantile of the χ² distribution with 6 degrees of freedom (closed-form CDF, bisection).
-double ChiSquare6Quantile(double p);
 
 }  // namespace regolith::slam

@@ -190,10 +190,13 @@ TEST(Match3d, ApproximateSearchAgreesWithExactSearch) {
   for (const auto& c : *exact.correspondences) EXPECT_LE(c.distance, config.max_descriptor_dist2);
 }
 
-TEST(Match3d, ChiSquareQuantilesOfSixDegreesOfFreedom) {
+TEST(Match3d, ChiSquareQuantilesOfSixAndThreeDegreesOfFreedom) {
   EXPECT_NEAR(ChiSquare6Quantile(0.95), 12.5916, 1e-3);
   EXPECT_NEAR(ChiSquare6Quantile(0.99), 16.8119, 1e-3);
   EXPECT_NEAR(ChiSquare6Quantile(0.5), 5.3481, 1e-3);
+  EXPECT_NEAR(ChiSquare3Quantile(0.95), 7.8147, 1e-3);
+  EXPECT_NEAR(ChiSquare3Quantile(0.99), 11.3449, 1e-3);
+  EXPECT_NEAR(ChiSquare3Quantile(0.5), 2.3660, 1e-3);
 }
 
 TEST(Match3d, GateUsesTheMahalanobisDistanceUnderThePriorCovariance) {

@@ -53,12 +53,6 @@ int Right(const DescriptorMatches& m, const Pair& pair) {
   return right;
 }
 
-TEST(Match3dGuided, ChiSquareQuantilesOfThreeDegreesOfFreedom) {
-  EXPECT_NEAR(ChiSquare3Quantile(0.95), 7.8147, 1e-3);
-  EXPECT_NEAR(ChiSquare3Quantile(0.99), 11.3449, 1e-3);
-  EXPECT_NEAR(ChiSquare3Quantile(0.5), 2.3660, 1e-3);
-}
-
 // The gate's covariance against the scatter of T·Exp(ξ)·p for ξ ~ N(0, Σ), with rotation and
 // translation correlated as in a real prior (an uncertain heading about a point 3 m away).
 TEST(Match3dGuided, PointCovarianceMatchesTheScatterOfPerturbedPoses) {
