@@ -1,11 +1,12 @@
 #include "slam/loop/match3d/guided_correspondences.h"
 
-#include "slam/loop/match3d/chi_square.h"
-
 #include <pcl/kdtree/kdtree_flann.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include "slam/loop/match3d/chi_square.h"
 
 namespace regolith::slam {
 namespace {
@@ -53,7 +54,8 @@ DescriptorMatches MatchDescriptorsGuided(const SubmapFeatures& query, const Subm
                                          const UncertainPose& prior, const Match3dConfig& config) {
   DescriptorMatches out;
   out.nearest.assign(query.size(), -1);
-  if (query.size() == 0 || match.size() == 0) return out;
+  // A prior without a finite pose and covariance gates nothing in: no correspondences.
+  if (query.size() == 0 || match.size() == 0 || !prior.T.matrix().allFinite() || !prior.cov.allFinite()) return out;
   const double chi2 = ChiSquare3Quantile(config.prior_quantile);
   const std::vector<Predicted> predicted = PredictMatchKeypoints(match, prior, config, chi2);
   pcl::PointCloud<pcl::PointXYZ>::Ptr positions(new pcl::PointCloud<pcl::PointXYZ>);

@@ -190,6 +190,15 @@ TEST(Match3dGuided, AnAnisotropicGateIsNotASphere) {
       << "~6 σ off across it: outside";
 }
 
+TEST(Match3dGuided, ANonFinitePriorGivesNoCorrespondences) {
+  const Pair& pair = MovedPair();
+  UncertainPose prior = Prior(pair.T_query_match, 0.02, 0.1);
+  prior.cov(4, 4) = std::numeric_limits<double>::quiet_NaN();
+  const DescriptorMatches m = MatchDescriptorsGuided(*pair.query, *pair.match, prior, Match3dConfig{});
+  EXPECT_TRUE(m.correspondences->empty());
+  EXPECT_EQ(m.nearest, std::vector<int>(pair.query->size(), -1));
+}
+
 TEST(Match3dGuided, TheMatcherClosesWithTheGuideOn) {
   const Pair& pair = MovedPair();
   Match3dConfig config;
