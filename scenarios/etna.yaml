@@ -24,6 +24,9 @@ lighting:                      # the sun moves a little between the first visit 
   - {from_s: 0,   sun_azimuth_deg: 135, sun_elevation_deg: 35}
   - {from_s: 380, sun_azimuth_deg: 150, sun_elevation_deg: 32}
 slam: {submap: {max_path_m: 7}}
+# Full size, measured 2026-12-17 (964dbb3, 64 min on 2 cores): both recall 0.44, precision 0.93
+# (one false 3D constraint, 0.58 m / 4.5° off), so this run misses its targets (exit 2); kept as the
+# target, not lowered to the measurement.
 expect: {both: {loop_precision: 1.0, loop_recall_min: 0.5}}
 quick:                         # CI form: small terrain and images, the same path shape scaled down
   terrain: {size_m: 16, resolution_m: 0.04}
