@@ -46,7 +46,6 @@ std::vector<GroundTruthState> InDeclaredBody(std::vector<GroundTruthState> state
   for (GroundTruthState& s : states) {
     const Eigen::Matrix3d R_world_imu = s.T_world_body.linear();
     s.v_world += R_world_imu * s.omega_body.cross(T_imu_body.translation());
-    s.omega_body = T_body_imu.linear() * s.omega_body;
     s.T_world_body = s.T_world_body * T_imu_body;
   }
   return states;

@@ -36,13 +36,11 @@ bool IsIdentity(const Eigen::Isometry3d& T) { return T.matrix() == Eigen::Matrix
 std::vector<GroundTruthPose> GroundTruthOfImu(std::vector<GroundTruthPose> body_truth,
                                               const Eigen::Isometry3d& T_body_imu) {
   if (IsIdentity(T_body_imu)) return body_truth;
-  if (HasVelocities(body_truth)) {
-    std::vector<Eigen::Vector3d> lever_velocity(body_truth.size());
+  if (HasVelocities(body_truth)) {  // before the poses move: the rates are read from B's orientations
     for (size_t k = 0; k < body_truth.size(); ++k) {
       const Eigen::Vector3d omega_body = BodyRateAt(body_truth, k);
-      lever_velocity[k] = body_truth[k].T_world_body.linear() * omega_body.cross(T_body_imu.translation());
+      body_truth[k].v_world += body_truth[k].T_world_body.linear() * omega_body.cross(T_body_imu.translation());
     }
-    for (size_t k = 0; k < body_truth.size(); ++k) body_truth[k].v_world += lever_velocity[k];
   }
   for (GroundTruthPose& g : body_truth) g.T_world_body = g.T_world_body * T_body_imu;
   return body_truth;

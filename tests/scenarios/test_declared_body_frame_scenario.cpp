@@ -82,7 +82,8 @@ TEST(DeclaredBodyFrame, VioOnItEqualsVioOnTheImuFrameDataset) {
     worst_m = std::max(worst_m, (a.vio.rows[k].T_odom_body.translation() - b.vio.rows[k].T_odom_body.translation()).norm());
   }
   EXPECT_LT(worst_m, 1e-3) << "the same estimate from both trees";
-  // And the estimate is the IMU's: it ends near the IMU's true pose, not B's (0.45 m away).
+  // And the VIO tracked: the IMU-frame run ends within 10 cm of the IMU's true pose (the declared
+  // tree's run is within 1 mm of it, above).
   const auto& last = a.vio.rows.back();
   const auto& gt = a.dataset.ground_truth();
   const auto truth = std::min_element(gt.begin(), gt.end(), [&](const auto& x, const auto& y) {
