@@ -1,5 +1,6 @@
 // Issue 7 end to end: `--matching 3d` on the quick lab_long dataset (a revisit of the outer
-// loop with a lateral offset) against the exact ground truth of the submap origins.
+// loop with a lateral offset) and on quick etna, against the exact ground truth of the submap
+// origins.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -19,8 +20,8 @@ const SimulatedRun& LabLong3dRun() {
   return GetRun("scenarios/lab_long.yaml", /*quick=*/true, "lab_long_quick_3d", settings);
 }
 
-TEST(ScenarioMatch3d, QuickLabLongAcceptsLoopsAndNoneIsWrong) {
-  const SimulatedRun& run = LabLong3dRun();
+// At least one accepted 3D loop, none off by more than 0.3 m / 3°, no NaN in a rejection.
+void ExpectLoopsAndNoneWrong(const SimulatedRun& run) {
   int accepted = 0;
   std::map<std::string, int> reasons;
   for (const auto& c : run.slam.pipeline->constraints()) {
@@ -38,34 +39,56 @@ TEST(ScenarioMatch3d, QuickLabLongAcceptsLoopsAndNoneIsWrong) {
     EXPECT_LT(e.rot_rad, 3.0 * kDeg) << "loop " << c.query_id << "-" << c.match_id;
   }
   for (const auto& [reason, n] : reasons) std::printf("rejected %s: %d\n", reason.c_str(), n);
-  EXPECT_GE(accepted, 1) << "the revisit of the outer loop closes at least one loop by 3D structure";
+  EXPECT_GE(accepted, 1) << "the revisit closes at least one loop by 3D structure";
 }
 
-// The candidate pair with the highest overlap score, matched on its own with a prior from the
-// odometry: accepted, within 10 cm and 2° of the ground-truth relative pose.
-// KNOWN FAILURE, disabled so that CI lands (session of 2026-12-16): on quick lab_long the best
-// pair (7-4) is rejected with `no_cluster`, and the two accepted loops are 0.14-0.17 m off, not
-// within 10 cm. Enable it when the match3d defaults have been tuned on real submaps (issue 7).
-TEST(ScenarioMatch3d, DISABLED_BestOverlappingRevisitPairIsAcceptedAndAccurate) {
-  const SimulatedRun& run = LabLong3dRun();
+const SimulatedRun& Etna3dRun() {
+  SlamSettings settings;
+  settings.pipeline.matching = slam::MatchingStrategy::k3d;
+  return GetRun("scenarios/etna.yaml", /*quick=*/true, "etna_quick_3d", settings);
+}
+
+// Issue 7's revisit test: the candidate pair with the highest overlap score, matched on its own
+// with the odometry-only prior and a generous covariance, is accepted within 10 cm and 2° of the
+// ground-truth relative pose, with a positive definite covariance.
+void ExpectBestPairAcceptedAndAccurate(const SimulatedRun& run) {
   const slam::ConstraintRecord* best = nullptr;
   for (const auto& c : run.slam.pipeline->constraints()) {
     if (!best || c.overlap_score > best->overlap_score) best = &c;
   }
-  ASSERT_NE(best, nullptr) << "the quick lab_long drive revisits its outer loop";
+  ASSERT_NE(best, nullptr) << "the drive revisits earlier ground";
   const auto& submaps = run.slam.pipeline->submaps();
   const slam::Submap& query = *submaps.at(best->query_id);
   const slam::Submap& match = *submaps.at(best->match_id);
-  // The odometry-only prior with a generous covariance (the run's prior may already be corrected).
+  // The odometry-only prior (the run's prior may already be corrected by earlier loops).
   slam::UncertainPose prior{query.T_world_submap.inverse() * match.T_world_submap, slam::Matrix6d::Identity() * 0.01};
   prior.cov.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * 0.25;
   slam::Match3dMatcher matcher(slam::Match3dConfig{});
   const slam::MatchResult r = matcher.Match(query, match, prior);
   ASSERT_TRUE(r.accepted) << "pair " << best->query_id << "-" << best->match_id << ": " << r.reason;
   const LoopError e = ErrorAgainstTruth(run, best->query_id, best->match_id, r.T_query_match);
+  std::printf("best pair %ld-%ld (score %.2f): error %.3f m, %.2f deg\n", static_cast<long>(best->query_id),
+              static_cast<long>(best->match_id), best->overlap_score, e.trans_m, e.rot_rad / kDeg);
   EXPECT_LT(e.trans_m, 0.10) << "pair " << best->query_id << "-" << best->match_id;
   EXPECT_LT(e.rot_rad, 2.0 * kDeg) << "pair " << best->query_id << "-" << best->match_id;
   EXPECT_EQ(r.cov.llt().info(), Eigen::Success);
+}
+
+TEST(ScenarioMatch3d, QuickLabLongAcceptsLoopsAndNoneIsWrong) { ExpectLoopsAndNoneWrong(LabLong3dRun()); }
+
+TEST(ScenarioMatch3d, QuickEtnaAcceptsLoopsAndNoneIsWrong) { ExpectLoopsAndNoneWrong(Etna3dRun()); }
+
+// Quick etna: the best pair (5-1, the middle traverse driven again) is accepted 0.06 m and 1.2°
+// off (measured 2026-12-17).
+TEST(ScenarioMatch3d, EtnaBestOverlappingRevisitPairIsAcceptedAndAccurate) {
+  ExpectBestPairAcceptedAndAccurate(Etna3dRun());
+}
+
+// KNOWN FAILURE in the lab, disabled so that CI lands: on quick lab_long the best pair (7-4) is
+// rejected with `no_cluster` (the lab floor and its few rock replicas give CSHOT little to
+// match), and the accepted loops are 0.14-0.17 m off, not within 10 cm (issue 7).
+TEST(ScenarioMatch3d, DISABLED_LabLongBestOverlappingRevisitPairIsAcceptedAndAccurate) {
+  ExpectBestPairAcceptedAndAccurate(LabLong3dRun());
 }
 
 }  // namespace
