@@ -49,6 +49,6 @@ quick:                         # CI form: small terrain and images, the same pat
   # CI thresholds (tests/scenarios/run_quick), measured 2026-12-17 with `regolith run --quick`:
   # both recall 0.67 (3d 0.33, kf 0.50), RMSE pos none 0.066 / both 0.039 m; precision 1.00 for every modality.
   expect:
-    3d: {loop_precision: 1.0}  # no 3D recall floor yet: 3D results were not repeatable before 32a4d5e (issue 7)
+    3d: {loop_precision: 1.0, loop_recall_min: 0.15}  # at least 1 of the 6 pairs
     kf: {loop_precision: 1.0, loop_recall_min: 0.3}
     both: {loop_precision: 1.0, loop_recall_min: 0.3, rmse_pos_below: none}

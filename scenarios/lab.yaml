@@ -27,9 +27,9 @@ quick:
       - stop: {duration_s: 2}
       - waypoints: [[1.5, -1.5], [1.5, 1.5], [-1.5, 1.5], [-1.5, -1.2]]
       - revisit: {segment: 1, lateral_offset_m: 0.2}
-  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-16 with `regolith run --quick`:
-  # both recall 1.00 (3d 0.50, kf 1.00), RMSE pos none 0.036 / both 0.028 m; precision 1.00 for every modality.
+  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-17 with `regolith run --quick` (CI log of c228cee):
+  # both recall 1.00 (3d 0.00, kf 1.00), RMSE pos none 0.036 / both 0.030 m; precision 1.00 for every modality.
   expect:
-    3d: {loop_precision: 1.0}  # no 3D recall floor yet: 3D results were not repeatable before 32a4d5e (issue 7)
+    3d: {loop_precision: 1.0}  # no 3D recall floor: 3D closes neither of the 2 pairs since the post-ICP gate (issue 7)
     kf: {loop_precision: 1.0, loop_recall_min: 0.5}
     both: {loop_precision: 1.0, loop_recall_min: 0.5, rmse_pos_below: none}

@@ -36,6 +36,6 @@ quick:
   # CI thresholds (tests/scenarios/run_quick), measured 2026-12-16 with `regolith run --quick`:
   # both recall 0.40 (3d 0.20, kf 0.40), RMSE pos none 0.048 / both 0.029 m; precision 1.00 for every modality.
   expect:
-    3d: {loop_precision: 1.0}  # no 3D recall floor yet: 3D results were not repeatable before 32a4d5e (issue 7)
+    3d: {loop_precision: 1.0, loop_recall_min: 0.15}  # at least 1 of the 5 pairs
     kf: {loop_precision: 1.0, loop_recall_min: 0.3}
     both: {loop_precision: 1.0, loop_recall_min: 0.3, rmse_pos_below: none}

@@ -34,6 +34,6 @@ quick:
   # CI thresholds (tests/scenarios/run_quick), measured 2026-12-16 with `regolith run --quick`:
   # both recall 0.31 (3d 0.12, kf 0.25), RMSE pos none 0.037 / both 0.027 m; precision 1.00 for every modality.
   expect:
-    3d: {loop_precision: 1.0}  # no 3D recall floor yet: 3D results were not repeatable before 32a4d5e (issue 7)
+    3d: {loop_precision: 1.0, loop_recall_min: 0.06}  # at least 1 of the 16 pairs
     kf: {loop_precision: 1.0, loop_recall_min: 0.2}
     both: {loop_precision: 1.0, loop_recall_min: 0.25, rmse_pos_below: none}
