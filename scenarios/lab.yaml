@@ -30,6 +30,6 @@ quick:
   # CI thresholds (tests/scenarios/run_quick), measured 2026-12-17 with `regolith run --quick` (CI log of c228cee):
   # both recall 1.00 (3d 0.00, kf 1.00), RMSE pos none 0.036 / both 0.030 m; precision 1.00 for every modality.
   expect:
-    3d: {loop_precision: 1.0}  # no 3D recall floor: 3D closes neither of the 2 pairs since the post-ICP gate (issue 7)
+    3d: {loop_precision: 1.0}  # no 3D recall floor: 3D closes neither of the 2 pairs (both no_cluster; issue 7)
     kf: {loop_precision: 1.0, loop_recall_min: 0.5}
     both: {loop_precision: 1.0, loop_recall_min: 0.5, rmse_pos_below: none}
