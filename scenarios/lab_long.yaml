@@ -18,6 +18,9 @@ path:
     - revisit: {segment: 2, lateral_offset_m: 0.2}            # 5: figure-eight again
 lighting: [{from_s: 0, sun_azimuth_deg: 120, sun_elevation_deg: 45}]
 slam: {submap: {max_path_m: 7}}
+# Full size, measured 2026-12-17 (2c81ec3, 95 min on 2 cores, 14531 frames, 24 submaps, 88 pairs
+# should match): both precision 1.00, recall 0.30 (KF 32 of 32 correct, 3D none accepted), so this
+# run misses its recall target (exit 2); kept as the target, not lowered to the measurement.
 expect: {both: {loop_precision: 1.0, loop_recall_min: 0.5}}
 quick:
   terrain: {size_m: 9, resolution_m: 0.04}
