@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "slam/common/stopwatch.h"
+#include "slam/frontend/odometry_and_depth.h"
 
 namespace regolith::slam {
 namespace {
@@ -41,18 +42,16 @@ FrameResult FrontEnd::ProcessStereoFrame(const StereoFrame& frame, SubmapPtr* cl
   FrameResult result;
   result.reason = CheckFrame(frame, calib_);
   if (!result.reason.empty()) return result;
-  auto t0 = Clock::now();
-  result.odometry = odometry_->ProcessFrame(frame);
-  timings_.odometry_s += SecondsSince(t0);
+  const OdometryAndDepth step = ProcessOdometryAndDepth(*odometry_, frame, calib_, config_.depth);
+  timings_.odometry_s += step.odometry_s;
+  timings_.depth_s += step.depth_s;
+  result.odometry = step.odometry;
   if (!result.odometry.valid) {
     result.reason = "odometry: " + result.odometry.reason;
     return result;
   }
-  t0 = Clock::now();
-  const DepthFrame depth = ComputeDepthFrame(frame, calib_, config_.depth);
-  timings_.depth_s += SecondsSince(t0);
-  t0 = Clock::now();
-  const SubmapFrameResult built = submap_builder_.AddFrame(depth, result.odometry, *odometry_);
+  const auto t0 = Clock::now();
+  const SubmapFrameResult built = submap_builder_.AddFrame(step.depth, result.odometry, *odometry_);
   timings_.submap_s += SecondsSince(t0);
   result.accepted = built.accepted;
   result.reason = built.reason;

@@ -20,7 +20,8 @@ struct FrameResult {
   int closed_submap = -1;    ///< id of the submap this frame closed, or -1
 };
 
-/// Wall-clock seconds of the front-end stages (measured for reports, never asserted).
+/// Wall-clock seconds of the front-end stages (measured for reports, never asserted). The
+/// odometry and the depth run concurrently (ProcessOdometryAndDepth), so their times overlap.
 struct FrontEndTimings {
   double odometry_s = 0.0;   ///< Odometry::ProcessFrame
   double depth_s = 0.0;      ///< SGM depth and the per-frame cloud

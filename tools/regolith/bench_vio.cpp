@@ -1,9 +1,12 @@
-// `regolith bench vio`: time per frame of the stereo VIO plus the SGM depth the pipeline
-// computes for the same frame, against bare OpenCV KLT (Shi–Tomasi corners tracked by
-// calcOpticalFlowPyrLK, no checks) plus the same SGM, on the same frames in the same run (issue
-// 11). Frames of a scenario are rendered into memory first, so rendering is not timed.
+// `regolith bench vio`: time per frame of the stereo VIO plus the SGM depth frame the pipeline
+// computes for the same frame (disparity and camera cloud), against bare OpenCV KLT (Shi–Tomasi
+// corners tracked by calcOpticalFlowPyrLK, no checks) plus the same depth, on the same frames in
+// the same run (issue 11). Each is timed with the depth computed concurrently, as FrontEnd does
+// (ProcessOdometryAndDepth), and one after the other. Frames of a scenario are rendered into
+// memory first, so rendering is not timed.
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <chrono>
@@ -18,6 +21,7 @@
 #include "sim/motion/imu.h"
 #include "sim/motion/trajectory.h"
 #include "sim/render/renderer.h"
+#include "slam/frontend/odometry_and_depth.h"
 #include "slam/frontend/stereo_depth.h"
 #include "slam/frontend/vio/vio_odometry.h"
 #include "terrain/terrain.h"
@@ -50,6 +54,67 @@ Stats Summarize(std::vector<double> ms) {
 
 double Ms(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
+struct VioTimes {
+  std::vector<double> ms;  ///< per frame with a VIO estimate [ms]
+  int valid = 0;
+  slam::VioOdometry::Timings stages;
+};
+
+// Time per frame of the VIO and the pipeline's SGM depth, concurrently or one after the other.
+VioTimes TimeVio(const std::vector<slam::StereoFrame>& stereo, const std::vector<regolith::sim::ImuMeasurement>& imu,
+                 const regolith::sim::Trajectory& trajectory, const slam::StereoCalibration& calib,
+                 const slam::StereoDepthConfig& depth_config, bool concurrent) {
+  slam::VioOdometry vio(slam::VioConfig{}, calib);
+  vio.SetInitialPose(trajectory.At(0).T_world_body);
+  VioTimes out;
+  size_t next_imu = 0;
+  for (const slam::StereoFrame& f : stereo) {
+    for (; next_imu < imu.size() && imu[next_imu].t_ns <= f.t_ns; ++next_imu) vio.ProcessImu(sc::ToImuSample(imu[next_imu]));
+    const auto t0 = Clock::now();
+    slam::OdometryEstimate est;
+    if (concurrent) {
+      est = slam::ProcessOdometryAndDepth(vio, f, calib, depth_config).odometry;
+    } else {
+      est = vio.ProcessFrame(f);
+      const slam::DepthFrame depth = slam::ComputeDepthFrame(f, calib, depth_config);
+    }
+    const double ms = Ms(t0);
+    if (est.valid && vio.initialized()) {
+      out.ms.push_back(ms);
+      ++out.valid;
+    }
+  }
+  out.stages = vio.timings();
+  return out;
+}
+
+// Bare OpenCV KLT on as many corners as the VIO tracks, plus the same SGM depth.
+std::vector<double> TimeBareKlt(const std::vector<slam::StereoFrame>& stereo, const slam::StereoCalibration& calib,
+                                const slam::StereoDepthConfig& depth_config, bool concurrent) {
+  const int corners = slam::VioConfig{}.tracker.max_features;
+  std::vector<double> ms;
+  std::vector<cv::Point2f> previous;
+  cv::Mat previous_image;
+  for (const slam::StereoFrame& f : stereo) {
+    const auto t0 = Clock::now();
+    tbb::task_group depth_task;
+    slam::DepthFrame depth;
+    if (concurrent) depth_task.run([&] { depth = slam::ComputeDepthFrame(f, calib, depth_config); });
+    if (!previous_image.empty() && !previous.empty()) {
+      std::vector<cv::Point2f> next;
+      std::vector<uchar> status;
+      std::vector<float> err;
+      cv::calcOpticalFlowPyrLK(previous_image, f.left, previous, next, status, err);
+    }
+    cv::goodFeaturesToTrack(f.left, previous, corners, 0.005, 12.0);
+    previous_image = f.left;
+    if (concurrent) depth_task.wait();
+    else depth = slam::ComputeDepthFrame(f, calib, depth_config);
+    ms.push_back(Ms(t0));
+  }
+  return ms;
+}
+
 int Run(const VioBenchArgs& a) {
   sc::LoadOptions options;
   options.quick = a.quick;
@@ -69,51 +134,28 @@ int Run(const VioBenchArgs& a) {
   const slam::StereoCalibration calib = rectifier.calibration();
   const slam::StereoDepthConfig depth_config;
 
-  // The VIO with the SGM depth the pipeline computes per frame.
-  slam::VioOdometry vio(slam::VioConfig{}, calib);
-  vio.SetInitialPose(trajectory.At(0).T_world_body);
-  std::vector<double> vio_ms;
-  size_t next_imu = 0;
-  int valid = 0;
-  for (const slam::StereoFrame& f : stereo) {
-    for (; next_imu < imu.size() && imu[next_imu].t_ns <= f.t_ns; ++next_imu) vio.ProcessImu(sc::ToImuSample(imu[next_imu]));
-    const auto t0 = Clock::now();
-    const slam::OdometryEstimate est = vio.ProcessFrame(f);
-    const cv::Mat disparity = slam::ComputeDisparity(f.left, f.right, depth_config);
-    const double ms = Ms(t0);
-    if (est.valid && vio.initialized()) {
-      vio_ms.push_back(ms);
-      ++valid;
-    }
-  }
-  // Baseline: bare OpenCV KLT on as many corners, plus the same SGM.
-  const int corners = slam::VioConfig{}.tracker.max_features;
-  std::vector<double> base_ms;
-  std::vector<cv::Point2f> previous;
-  cv::Mat previous_image;
-  for (const slam::StereoFrame& f : stereo) {
-    const auto t0 = Clock::now();
-    if (!previous_image.empty() && !previous.empty()) {
-      std::vector<cv::Point2f> next;
-      std::vector<uchar> status;
-      std::vector<float> err;
-      cv::calcOpticalFlowPyrLK(previous_image, f.left, previous, next, status, err);
-    }
-    cv::goodFeaturesToTrack(f.left, previous, corners, 0.005, 12.0);
-    previous_image = f.left;
-    const cv::Mat disparity = slam::ComputeDisparity(f.left, f.right, depth_config);
-    base_ms.push_back(Ms(t0));
-  }
-  const Stats v = Summarize(vio_ms), b = Summarize(base_ms);
+  // The VIO with the SGM depth the pipeline computes per frame, both as FrontEnd runs them
+  // (concurrently, ProcessOdometryAndDepth) and one after the other (before/after figure).
+  const VioTimes concurrent = TimeVio(stereo, imu, trajectory, calib, depth_config, true);
+  const VioTimes sequential = TimeVio(stereo, imu, trajectory, calib, depth_config, false);
+  // Baseline: bare OpenCV KLT on as many corners, plus the same SGM depth, likewise both ways.
+  const std::vector<double> base_ms = TimeBareKlt(stereo, calib, depth_config, false);
+  const std::vector<double> base_concurrent_ms = TimeBareKlt(stereo, calib, depth_config, true);
+  const Stats v = Summarize(concurrent.ms), vs = Summarize(sequential.ms), b = Summarize(base_ms),
+              bc = Summarize(base_concurrent_ms);
   std::printf("scenario: %s%s, %dx%d, %d frames (%d with a VIO estimate)\n", a.scenario.c_str(), a.quick ? " (quick)" : "",
-              calib.width, calib.height, frames, valid);
+              calib.width, calib.height, frames, concurrent.valid);
   std::printf("vio_plus_sgm_mean_ms: %.1f\n", v.mean_ms);
   std::printf("vio_plus_sgm_p95_ms: %.1f\n", v.p95_ms);
+  std::printf("vio_then_sgm_mean_ms: %.1f\n", vs.mean_ms);
+  std::printf("vio_then_sgm_p95_ms: %.1f\n", vs.p95_ms);
   std::printf("bare_klt_plus_sgm_mean_ms: %.1f\n", b.mean_ms);
   std::printf("bare_klt_plus_sgm_p95_ms: %.1f\n", b.p95_ms);
+  std::printf("bare_klt_parallel_sgm_mean_ms: %.1f\n", bc.mean_ms);
   std::printf("ratio_vio_vs_bare_klt_sgm: %.2f\n", b.mean_ms > 0 ? v.mean_ms / b.mean_ms : 0.0);
-  const auto& st = vio.timings();
-  const double n = std::max(1, valid);
+  std::printf("ratio_vio_vs_bare_klt_parallel_sgm: %.2f\n", bc.mean_ms > 0 ? v.mean_ms / bc.mean_ms : 0.0);
+  const auto& st = sequential.stages;
+  const double n = std::max(1, sequential.valid);
   std::printf("vio_stage_mean_ms: tracking %.1f, optimisation %.1f, covariance %.1f, marginalisation %.1f\n",
               1e3 * st.tracking_s / n, 1e3 * st.optimization_s / n, 1e3 * st.covariance_s / n,
               1e3 * st.marginalization_s / n);
