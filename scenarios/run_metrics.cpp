@@ -1,5 +1,6 @@
 #include "scenarios/run_metrics.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace regolith::scenarios {
@@ -74,6 +75,26 @@ StrategyMetrics EvaluateBackEnd(const slam::BackEnd& back_end, const std::map<in
   return m;
 }
 
+OdometryAccuracy EvaluateOdometry(const ScenarioRunResult& run, const std::map<int64_t, Eigen::Isometry3d>& gt_by_t_ns) {
+  if (run.odometry_cov.size() != run.odometry.size()) {
+    throw std::logic_error("EvaluateOdometry: " + std::to_string(run.odometry.size()) + " odometry poses but " +
+                           std::to_string(run.odometry_cov.size()) + " covariances");
+  }
+  std::vector<Eigen::Isometry3d> est, truth;
+  for (const auto& p : run.odometry) {
+    const auto it = gt_by_t_ns.find(p.t_ns);
+    if (it == gt_by_t_ns.end()) throw std::runtime_error("odometry pose at t_ns=" + std::to_string(p.t_ns) + " has no ground truth");
+    est.push_back(p.T_world_body);
+    truth.push_back(it->second);
+  }
+  OdometryAccuracy a;
+  a.poses = static_cast<int>(est.size());
+  a.drift_10m = slam::DriftOverDistance(est, truth, 10.0);
+  a.tilt_rmse_deg = slam::TiltRmse(est, truth) * 180.0 / M_PI;
+  a.nees = slam::PoseNees(est, truth, run.odometry_cov);
+  return a;
+}
+
 RunEvaluation EvaluateRun(const ScenarioRunResult& run, const slam::LoopTruthConfig& config) {
   RunEvaluation e;
   e.truth_config = config;
@@ -85,6 +106,7 @@ RunEvaluation EvaluateRun(const ScenarioRunResult& run, const slam::LoopTruthCon
     truth_submaps.push_back({run.submaps[i]->id, origins[i], CloudPoints(*run.submaps[i])});
   }
   e.truth = slam::ComputeLoopTruth(truth_submaps, config);
+  e.odometry = EvaluateOdometry(run, gt);
   const int64_t t0 = run.ground_truth.empty() ? 0 : run.ground_truth.front().t_ns;
   for (const auto& s : run.strategies) {
     if (!s.back_end) {

@@ -32,8 +32,18 @@ struct StrategyMetrics {
   std::vector<bool> constraint_correct;        ///< per constraint: accepted and correct
 };
 
+/// The odometry alone (every accepted frame's raw estimate, no loop closing) against the truth,
+/// with the figures VIO papers report. The odometry frame is the world frame at the start.
+struct OdometryAccuracy {
+  slam::DriftResult drift_10m;  ///< translation [%] and yaw [°/m] drift over 10 m of path
+  double tilt_rmse_deg = 0.0;   ///< roll/pitch RMSE (gravity direction in the body frame) [°]
+  slam::NeesResult nees;        ///< of the reported covariance (6-dof, absolute pose)
+  int poses = 0;
+};
+
 struct RunEvaluation {
   slam::LoopTruthConfig truth_config;
+  OdometryAccuracy odometry;
   std::vector<slam::PairTruth> truth;          ///< every evaluated submap pair
   std::vector<StrategyMetrics> strategies;     ///< in the order of the run's strategies
 };
@@ -46,6 +56,8 @@ std::vector<Eigen::Isometry3d> GroundTruthOrigins(const std::vector<slam::Submap
 StrategyMetrics EvaluateBackEnd(const slam::BackEnd& back_end, const std::map<int64_t, Eigen::Isometry3d>& gt_by_t_ns,
                                 const std::vector<slam::PairTruth>& truth, const slam::LoopTruthConfig& config,
                                 int64_t t0_ns);
+/// Throws if the odometry has a time without ground truth or a covariance count that differs.
+OdometryAccuracy EvaluateOdometry(const ScenarioRunResult& run, const std::map<int64_t, Eigen::Isometry3d>& gt_by_t_ns);
 RunEvaluation EvaluateRun(const ScenarioRunResult& run, const slam::LoopTruthConfig& config);
 
 }  // namespace regolith::scenarios

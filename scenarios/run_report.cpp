@@ -133,6 +133,14 @@ Json RunReportJson(const Scenario& s, const ScenarioRunResult& run, const RunEva
   j["seed"] = s.seed;
   j["version"] = version;
   j["odometry"] = run.odometry_name;
+  const OdometryAccuracy& oa = e.odometry;
+  j["odometry_accuracy"] = {{"poses", oa.poses},
+                            {"drift_10m_percent", oa.drift_10m.translation_percent},
+                            {"yaw_drift_deg_per_m", oa.drift_10m.yaw_deg_per_m},
+                            {"drift_10m_segments", oa.drift_10m.count},
+                            {"roll_pitch_rmse_deg", oa.tilt_rmse_deg},
+                            {"nees_mean", oa.nees.mean},
+                            {"nees_poses", oa.nees.count}};
   j["slam_config"] = YamlToJson(SlamSettingsToYaml(run.settings));
   j["frames"] = run.frames;
   j["skipped_frames"] = run.skipped;

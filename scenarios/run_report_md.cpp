@@ -76,6 +76,26 @@ std::string LoopTableMarkdown(const Json& report) {
   return md.str();
 }
 
+namespace {
+
+// The odometry alone: drift over 10 m, roll/pitch and the NEES of its reported covariance.
+std::string OdometryMarkdown(const Json& report) {
+  if (!report.contains("odometry_accuracy")) return "";
+  const Json& o = report["odometry_accuracy"];
+  std::ostringstream md;
+  md << "\n## Odometry alone (" << report["odometry"].get<std::string>() << ", before loop closing)\n\n"
+     << "| drift over 10 m [%] | yaw drift [°/m] | roll/pitch RMSE [°] | NEES (6-dof, mean) | poses |\n"
+     << "|---|---|---|---|---|\n"
+     << "| " << Number(o["drift_10m_percent"], "%.2f") << " | " << Number(o["yaw_drift_deg_per_m"], "%.3f") << " | "
+     << Number(o["roll_pitch_rmse_deg"], "%.3f") << " | " << Number(o["nees_mean"], "%.2f") << " | " << o["poses"]
+     << " |\n\n"
+     << "Drift is the mean over " << o["drift_10m_segments"] << " segments of 10 m of ground-truth path; the NEES is "
+     << "over " << o["nees_poses"] << " poses (6 for a consistent covariance).\n";
+  return md.str();
+}
+
+}  // namespace
+
 void WriteReportMarkdown(const Json& report, const std::string& out_dir) {
   std::ofstream md(out_dir + "/report.md");
   if (!md) throw std::runtime_error(out_dir + "/report.md: cannot open for writing");
@@ -87,7 +107,7 @@ void WriteReportMarkdown(const Json& report, const std::string& out_dir) {
      << report["loop_truth"]["should_match_pairs"] << " submap pairs that should match (overlap > "
      << report["loop_truth"]["should_match_overlap"] << ").\n\n"
      << "## Pose accuracy (per-submap-origin errors, as the paper's tables)\n\n"
-     << PaperTableMarkdown(report) << "\n## Loop closures against ground truth\n\n"
+     << PaperTableMarkdown(report) << OdometryMarkdown(report) << "\n## Loop closures against ground truth\n\n"
      << "A constraint is correct within " << report["loop_truth"]["max_position_error_m"] << " m and "
      << Number(report["loop_truth"]["max_angle_error_deg"], "%.1f") << "°.\n\n"
      << LoopTableMarkdown(report) << "\n## Expectations (`expect:`)\n\n";

@@ -114,6 +114,7 @@ ScenarioRunResult RunScenario(const Scenario& s, const SlamSettings& settings,
     ++run.frames;
     if (r.accepted) {
       run.odometry.push_back({t_ns, r.odometry.T_odom_body});
+      run.odometry_cov.push_back(r.odometry.cov);
     } else {
       ++run.skipped;
       if (run.skip_reasons.size() < 5) run.skip_reasons.push_back(r.reason);

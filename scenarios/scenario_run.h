@@ -35,6 +35,7 @@ struct ScenarioRunResult {
   std::string odometry_name;
   std::vector<slam::io::StampedPose> ground_truth;  ///< exact body pose at every frame
   std::vector<slam::io::StampedPose> odometry;      ///< raw odometry of every accepted frame
+  std::vector<slam::Matrix6d> odometry_cov;         ///< its reported Σ (OdometryEstimate::cov), one per pose
   int frames = 0;
   int skipped = 0;
   std::vector<std::string> skip_reasons;            ///< the first few, for the report

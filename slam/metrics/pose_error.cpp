@@ -1,5 +1,8 @@
 #include "slam/metrics/pose_error.h"
 
+#include "slam/common/se3.h"
+
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -178,6 +181,27 @@ double TiltRmse(const std::vector<Eigen::Isometry3d>& T_world_est, const std::ve
     sum += angle * angle;
   }
   return std::sqrt(sum / T_world_est.size());
+}
+
+NeesResult PoseNees(const std::vector<Eigen::Isometry3d>& T_world_est, const std::vector<Eigen::Isometry3d>& T_world_gt,
+                    const std::vector<Matrix6d>& cov) {
+  CheckSameSize(T_world_est.size(), T_world_gt.size(), "PoseNees");
+  if (cov.size() != T_world_est.size()) {
+    throw std::invalid_argument("PoseNees: " + std::to_string(T_world_est.size()) + " poses vs " +
+                                std::to_string(cov.size()) + " covariances");
+  }
+  NeesResult r;
+  double sum = 0.0;
+  for (size_t i = 0; i < T_world_est.size(); ++i) {
+    if (!cov[i].allFinite()) continue;
+    const Eigen::LLT<Matrix6d> llt(cov[i]);
+    if (llt.info() != Eigen::Success) continue;  // Σ = 0 at the start, or not positive definite
+    const Vector6d xi = Ominus(T_world_gt[i], T_world_est[i]);
+    sum += xi.dot(llt.solve(xi));
+    ++r.count;
+  }
+  r.mean = r.count ? sum / r.count : 0.0;
+  return r;
 }
 
 Eigen::Isometry3d GravityAlignedFrame(const Eigen::Isometry3d& T_world_body) {

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "slam/common/types.h"
+
 namespace regolith::slam {
 
 /// Error of one estimated pose: T_err = T_est · T_gt⁻¹.
@@ -64,6 +66,17 @@ DriftResult DriftOverDistance(const std::vector<Eigen::Isometry3d>& T_world_est,
 /// direction in the body frame, without alignment (a gravity-aligned odometry frame observes
 /// it) [rad].
 double TiltRmse(const std::vector<Eigen::Isometry3d>& T_world_est, const std::vector<Eigen::Isometry3d>& T_world_gt);
+
+/// Normalised estimation error squared of poses against the covariance they were reported with:
+/// for each pose whose Σ is positive definite, ξ = T_gt ⊖ T_est (so T_gt = T_est·Exp(ξ), the
+/// right perturbation of OdometryEstimate::cov, se3.h) and ξᵀ Σ⁻¹ ξ. The mean is the dimension,
+/// 6, for a consistent estimator; above it the covariance is too small, below it too large.
+struct NeesResult {
+  double mean = 0.0;  ///< mean ξᵀ Σ⁻¹ ξ over `count` poses [-]
+  int count = 0;      ///< poses with a positive-definite Σ (the start, Σ = 0, is left out)
+};
+NeesResult PoseNees(const std::vector<Eigen::Isometry3d>& T_world_est, const std::vector<Eigen::Isometry3d>& T_world_gt,
+                    const std::vector<Matrix6d>& cov);
 
 /// The gravity-aligned frame at a body pose, as SubmapBuilder builds a submap origin: the
 /// position of the body, z up (world gravity along −z), x the body x made horizontal (body y

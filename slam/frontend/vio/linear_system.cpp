@@ -5,23 +5,42 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace regolith::slam::vio {
 namespace {
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+constexpr int kMaxLandmarkNeighbourTangent = 15;  // tangent size of a state block a landmark factor meets
+using LandmarkStateBlock = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::ColMajor, 3, kMaxLandmarkNeighbourTangent>;
+
 // A landmark's rows of H: its 3×3 block, gradient and the blocks to the state blocks it meets
 // (by tangent offset), so that eliminating it only touches the states that observe it.
 struct LandmarkRows {
   Eigen::Matrix3d H_ll = Eigen::Matrix3d::Zero();
   Eigen::Vector3d g_l = Eigen::Vector3d::Zero();
-  std::map<int, Eigen::MatrixXd> H_lx;  ///< tangent offset of a state block → 3 × its tangent size
+  std::map<int, LandmarkStateBlock> H_lx;  ///< tangent offset of a state block → 3 × its tangent size
 };
 
+// One parameter block of a factor: where it sits in H (offset −1: a landmark), its tangent size
+// and ∂⊞/∂δ at the current value (null: Euclidean).
+struct BlockInfo {
+  int offset = -1, tangent = 3;
+  const RowMajor* plus = nullptr;
+};
+
+// The robust loss to first order, as Ceres applies it: r and J scaled by √ρ'(‖r‖²).
+double LossScale(const ceres::LossFunction* loss, double squared_norm) {
+  if (!loss) return 1.0;
+  double rho[3];
+  loss->Evaluate(squared_norm, rho);
+  return std::sqrt(std::max(rho[1], 0.0));
+}
+
 // Residuals and tangent Jacobians of one factor at the current values; false if it fails.
-bool EvaluateFactor(const FactorRef& f, const std::vector<int>& tangent, const std::vector<const ceres::Manifold*>& manifolds,
-                    Eigen::VectorXd* r, std::vector<Eigen::MatrixXd>* J) {
+bool EvaluateFactor(const FactorRef& f, const std::vector<BlockInfo>& info, Eigen::VectorXd* r,
+                    std::vector<Eigen::MatrixXd>* J) {
   const int m = f.cost->num_residuals();
   const auto& sizes = f.cost->parameter_block_sizes();
   std::vector<RowMajor> J_amb(sizes.size());
@@ -34,22 +53,73 @@ bool EvaluateFactor(const FactorRef& f, const std::vector<int>& tangent, const s
   if (!f.cost->Evaluate(f.blocks.data(), r->data(), J_ptr.data())) return false;
   J->resize(sizes.size());
   for (size_t k = 0; k < sizes.size(); ++k) {
-    if (manifolds[k]) {
-      RowMajor plus(sizes[k], tangent[k]);
-      manifolds[k]->PlusJacobian(f.blocks[k], plus.data());
-      (*J)[k] = J_amb[k] * plus;
-    } else {
-      (*J)[k] = J_amb[k];
+    if (info[k].plus) (*J)[k] = J_amb[k] * *info[k].plus;
+    else (*J)[k] = J_amb[k];
+  }
+  const double scale = LossScale(f.loss, r->squaredNorm());
+  *r *= scale;
+  for (auto& Jk : *J) Jk *= scale;
+  return true;
+}
+
+// The stereo reprojection factor (3 residuals; a 7-double pose on a 6-D tangent, then a
+// landmark), the bulk of every window, with fixed-size matrices: the same numbers as
+// EvaluateFactor without its heap allocations.
+bool IsStereoFactor(const FactorRef& f, const std::vector<BlockInfo>& info) {
+  const auto& sizes = f.cost->parameter_block_sizes();
+  return f.cost->num_residuals() == 3 && sizes.size() == 2 && sizes[0] == 7 && sizes[1] == 3 && info[0].offset >= 0 &&
+         info[0].tangent == 6 && info[0].plus && info[1].offset < 0;
+}
+
+void AccumulateStereoFactor(const FactorRef& f, const std::vector<BlockInfo>& info, ReducedSystem* sys,
+                            LandmarkRows* rows) {
+  Eigen::Matrix<double, 3, 7, Eigen::RowMajor> J_pose_amb;
+  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> J_point;
+  Eigen::Vector3d r;
+  double* J_ptr[2] = {J_pose_amb.data(), J_point.data()};
+  if (!f.cost->Evaluate(f.blocks.data(), r.data(), J_ptr)) return;
+  Eigen::Matrix<double, 3, 6> J_pose = J_pose_amb * info[0].plus->topLeftCorner<7, 6>();
+  const double scale = LossScale(f.loss, r.squaredNorm());
+  r *= scale;
+  J_pose *= scale;
+  J_point *= scale;
+  const int o = info[0].offset;
+  sys->g.segment<6>(o) += J_pose.transpose() * r;
+  sys->H.block<6, 6>(o, o) += J_pose.transpose() * J_pose;
+  rows->H_ll += J_point.transpose() * J_point;
+  rows->g_l += J_point.transpose() * r;
+  auto [it, fresh] = rows->H_lx.try_emplace(o);
+  if (fresh) it->second = LandmarkStateBlock::Zero(3, 6);
+  it->second += J_point.transpose() * J_pose;
+}
+
+void AccumulateFactor(const FactorRef& f, const std::vector<BlockInfo>& info, ReducedSystem* sys,
+                      std::map<const double*, LandmarkRows>* lm) {
+  Eigen::VectorXd r;
+  std::vector<Eigen::MatrixXd> J;
+  if (!EvaluateFactor(f, info, &r, &J)) return;
+  const size_t nb = f.blocks.size();
+  for (size_t a = 0; a < nb; ++a) {
+    if (info[a].offset >= 0) {
+      sys->g.segment(info[a].offset, info[a].tangent) += J[a].transpose() * r;
+      for (size_t b = 0; b < nb; ++b)
+        if (info[b].offset >= 0)
+          sys->H.block(info[a].offset, info[b].offset, info[a].tangent, info[b].tangent) += J[a].transpose() * J[b];
+      continue;
+    }
+    LandmarkRows& rows = (*lm)[f.blocks[a]];
+    rows.H_ll += J[a].transpose() * J[a];
+    rows.g_l += J[a].transpose() * r;
+    for (size_t b = 0; b < nb; ++b) {
+      if (info[b].offset < 0) continue;
+      if (info[b].tangent > kMaxLandmarkNeighbourTangent)
+        throw std::logic_error("LinearizeAndEliminate: a landmark factor meets a state block of tangent size " +
+                               std::to_string(info[b].tangent));
+      auto [it, fresh] = rows.H_lx.try_emplace(info[b].offset);
+      if (fresh) it->second = LandmarkStateBlock::Zero(3, info[b].tangent);
+      it->second += J[a].transpose() * J[b];
     }
   }
-  if (f.loss) {
-    double rho[3];
-    f.loss->Evaluate(r->squaredNorm(), rho);
-    const double s = std::sqrt(std::max(rho[1], 0.0));
-    *r *= s;
-    for (auto& Jk : *J) Jk *= s;
-  }
-  return true;
 }
 
 }  // namespace
@@ -65,50 +135,34 @@ ReducedSystem LinearizeAndEliminate(const std::vector<FactorRef>& factors, const
   ReducedSystem sys;
   sys.blocks = states;
   std::map<const double*, int> index;
+  std::vector<RowMajor> plus(states.size());  // ∂⊞/∂δ per state block, once (not per factor)
   int n = 0;
   for (size_t i = 0; i < states.size(); ++i) {
     sys.offsets.push_back(n);
     index[states[i].data] = static_cast<int>(i);
     n += states[i].tangent();
+    if (states[i].manifold) {
+      plus[i].resize(states[i].ambient, states[i].tangent());
+      states[i].manifold->PlusJacobian(states[i].data, plus[i].data());
+    }
   }
   sys.H = Eigen::MatrixXd::Zero(n, n);
   sys.g = Eigen::VectorXd::Zero(n);
   std::map<const double*, LandmarkRows> lm;
+  std::vector<BlockInfo> info;
   for (const FactorRef& f : factors) {
-    const size_t nb = f.blocks.size();
-    std::vector<int> tangent(nb), offset(nb, -1);
-    std::vector<const ceres::Manifold*> manifolds(nb, nullptr);
-    for (size_t k = 0; k < nb; ++k) {
+    info.assign(f.blocks.size(), BlockInfo{});
+    for (size_t k = 0; k < f.blocks.size(); ++k) {
       if (auto it = index.find(f.blocks[k]); it != index.end()) {
-        tangent[k] = states[it->second].tangent();
-        manifolds[k] = states[it->second].manifold;
-        offset[k] = sys.offsets[it->second];
-      } else if (landmarks.count(f.blocks[k])) {
-        tangent[k] = 3;
-      } else {
+        info[k].offset = sys.offsets[it->second];
+        info[k].tangent = states[it->second].tangent();
+        info[k].plus = states[it->second].manifold ? &plus[it->second] : nullptr;
+      } else if (!landmarks.count(f.blocks[k])) {
         throw std::logic_error("LinearizeAndEliminate: a factor has a parameter block that is neither state nor landmark");
       }
     }
-    Eigen::VectorXd r;
-    std::vector<Eigen::MatrixXd> J;
-    if (!EvaluateFactor(f, tangent, manifolds, &r, &J)) continue;
-    for (size_t a = 0; a < nb; ++a) {
-      if (offset[a] >= 0) {
-        sys.g.segment(offset[a], tangent[a]) += J[a].transpose() * r;
-        for (size_t b = 0; b < nb; ++b)
-          if (offset[b] >= 0) sys.H.block(offset[a], offset[b], tangent[a], tangent[b]) += J[a].transpose() * J[b];
-      } else {
-        LandmarkRows& rows = lm[f.blocks[a]];
-        rows.H_ll += J[a].transpose() * J[a];
-        rows.g_l += J[a].transpose() * r;
-        for (size_t b = 0; b < nb; ++b) {
-          if (offset[b] < 0) continue;
-          auto [it, fresh] = rows.H_lx.try_emplace(offset[b]);
-          if (fresh) it->second = Eigen::MatrixXd::Zero(3, tangent[b]);
-          it->second += J[a].transpose() * J[b];
-        }
-      }
-    }
+    if (IsStereoFactor(f, info)) AccumulateStereoFactor(f, info, &sys, &lm[f.blocks[1]]);
+    else AccumulateFactor(f, info, &sys, &lm);
   }
   for (auto& [ptr, rows] : lm) {
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(rows.H_ll);
@@ -116,7 +170,7 @@ ReducedSystem LinearizeAndEliminate(const std::vector<FactorRef>& factors, const
       continue;
     const Eigen::Vector3d Hinv_g = ldlt.solve(rows.g_l);
     for (const auto& [oa, Ba] : rows.H_lx) {
-      const Eigen::MatrixXd Hinv_Ba = ldlt.solve(Ba);  // H_ll⁻¹·H_la
+      const LandmarkStateBlock Hinv_Ba = ldlt.solve(Ba);  // H_ll⁻¹·H_la
       sys.g.segment(oa, Ba.cols()) -= Ba.transpose() * Hinv_g;
       for (const auto& [ob, Bb] : rows.H_lx) sys.H.block(ob, oa, Bb.cols(), Ba.cols()) -= Bb.transpose() * Hinv_Ba;
     }

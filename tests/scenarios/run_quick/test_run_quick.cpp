@@ -36,6 +36,21 @@ TEST_P(RunQuick, MeetsItsExpectBlock) {
   EXPECT_FALSE(expect.checks.empty()) << GetParam() << ": nothing was checked";
   for (const auto& c : expect.checks) EXPECT_TRUE(c.passed) << GetParam() << ": " << c.message;
   for (const auto& st : evaluation.strategies) EXPECT_TRUE(st.unavailable.empty()) << st.strategy << ": " << st.unavailable;
+  // The odometry alone: every accepted frame scored, and the simulated odometry's reported
+  // covariance consistent with its drift. One run is one random-walk realisation, whose
+  // path-mean NEES spreads widely around 6 (for a 1-D random walk the path mean of W²/σ²(t)
+  // has mean 1 and standard deviation 1). Measured (seeds of the shipped files): lab 5.2,
+  // lab_long 2.1, lab_corridor 8.4, etna 5.6. So the band only catches a covariance off by a
+  // factor 4 or more; the simulated odometry's own tests check it over many seeds.
+  const OdometryAccuracy& odo = evaluation.odometry;
+  std::printf("[ measured ] %s odometry alone: drift %.2f %% over 10 m, yaw %.3f deg/m, roll/pitch %.3f deg, NEES %.2f\n",
+              GetParam().c_str(), odo.drift_10m.translation_percent, odo.drift_10m.yaw_deg_per_m, odo.tilt_rmse_deg,
+              odo.nees.mean);
+  EXPECT_EQ(odo.poses, static_cast<int>(run.odometry.size()));
+  EXPECT_GT(odo.nees.count, odo.poses / 2) << "most poses carry a positive-definite covariance";
+  EXPECT_GT(odo.nees.mean, 1.5) << "covariance too large for the drift";
+  EXPECT_LT(odo.nees.mean, 24.0) << "covariance too small for the drift";
+  EXPECT_EQ(report["odometry_accuracy"]["nees_mean"].get<double>(), odo.nees.mean);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, RunQuick, ::testing::Values("lab", "lab_long", "lab_corridor", "etna"),

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <memory>
+#include <set>
 #include <ceres/autodiff_cost_function.h>
 
 #include "slam/common/se3.h"
@@ -161,6 +164,69 @@ TEST(VioMarginalization, SchurPriorGivesTheExactMarginalOfALinearGaussianProblem
   const ReducedSystem eliminated = LinearizeAndEliminate(all, states, {l.data()});
   const Eigen::MatrixXd cov_joint = full.H.inverse().topLeftCorner(9, 9);
   EXPECT_LT((eliminated.H.inverse() - cov_joint).norm(), 1e-8 * cov_joint.norm());
+}
+
+// r = 10·(x − x0) over a pose block's 7 doubles: an anchor that makes H invertible.
+struct PoseAnchor {
+  std::array<double, kPoseSize> x0;
+  template <class T>
+  bool operator()(const T* x, T* r) const {
+    for (int i = 0; i < kPoseSize; ++i) r[i] = T(10.0) * (x[i] - T(x0[i]));
+    return true;
+  }
+};
+
+// The stereo reprojection factors take a fixed-size path in LinearizeAndEliminate. Against the
+// general path (the same factors with the landmarks kept as Euclidean states, then eliminated
+// by hand from the joint H and g) it must give the same reduced system, with the Huber loss
+// active on one observation 10σ off.
+TEST(VioMarginalization, StereoFactorPathEqualsTheGeneralPathWithTheLossApplied) {
+  StereoCamera cam;
+  cam.fx = cam.fy = 290;
+  cam.cx = 171.5;
+  cam.cy = 127.5;
+  cam.baseline_m = 0.09;
+  cam.T_body_cam.linear() = ExpSO3(Eigen::Vector3d(-1.2, 0.0, -1.57));
+  std::vector<Eigen::Isometry3d> T_odom_body = {SomePose(), SomePose()};
+  T_odom_body[1].translation() += T_odom_body[1].linear() * Eigen::Vector3d(0.3, 0.05, 0.0);
+  std::array<std::array<double, kPoseSize>, 2> poses;
+  for (int k = 0; k < 2; ++k) SetPose(T_odom_body[k], poses[k].data());
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 4; ++i)
+    points.push_back(T_odom_body[0] * cam.T_body_cam * Eigen::Vector3d(-0.6 + 0.4 * i, 0.2 * (i % 2), 2.0 + 0.5 * i));
+  const PoseManifold manifold;
+  const ceres::HuberLoss huber(3.0);
+  std::vector<std::unique_ptr<ceres::CostFunction>> owned;
+  std::vector<FactorRef> factors;
+  for (int k = 0; k < 2; ++k) {
+    owned.emplace_back(new ceres::AutoDiffCostFunction<PoseAnchor, kPoseSize, kPoseSize>(new PoseAnchor{poses[k]}));
+    factors.push_back({owned.back().get(), nullptr, {poses[k].data()}});
+    for (size_t i = 0; i < points.size(); ++i) {
+      const Eigen::Vector3d P = (T_odom_body[k] * cam.T_body_cam).inverse() * points[i];
+      StereoObservation o{cam.fx * P.x() / P.z() + cam.cx, cam.fy * P.y() / P.z() + cam.cy,
+                          cam.fx * (P.x() - cam.baseline_m) / P.z() + cam.cx, true};
+      o.u_left += 0.3 * static_cast<double>(i) - 0.2 * k;  // small pixel errors, so that g ≠ 0
+      if (k == 1 && i == 2) o.v_left += 5.0;                // 10σ: the Huber loss is active
+      owned.emplace_back(StereoReprojectionResidual::Create(cam, o, 0.5));
+      factors.push_back({owned.back().get(), &huber, {poses[k].data(), points[i].data()}});
+    }
+  }
+  const std::vector<StateBlock> states = {{poses[0].data(), kPoseSize, &manifold}, {poses[1].data(), kPoseSize, &manifold}};
+  std::set<double*> landmarks;
+  std::vector<StateBlock> joint = states;
+  for (auto& P : points) {
+    landmarks.insert(P.data());
+    joint.push_back({P.data(), 3, nullptr});
+  }
+  const ReducedSystem fast = LinearizeAndEliminate(factors, states, landmarks);
+  const ReducedSystem full = LinearizeAndEliminate(factors, joint, {});  // every factor on the general path
+  const Eigen::MatrixXd Hxx = full.H.topLeftCorner(12, 12), Hxl = full.H.topRightCorner(12, 12),
+                        Hll = full.H.bottomRightCorner(12, 12);
+  const Eigen::MatrixXd H_ref = Hxx - Hxl * Hll.ldlt().solve(Hxl.transpose());
+  const Eigen::VectorXd g_ref = full.g.head(12) - Hxl * Hll.ldlt().solve(full.g.tail(12));
+  ASSERT_GT(g_ref.norm(), 1.0) << "the test needs residuals";
+  EXPECT_LT((fast.H - H_ref).norm(), 1e-9 * H_ref.norm()) << fast.H << "\nvs\n" << H_ref;
+  EXPECT_LT((fast.g - g_ref).norm(), 1e-9 * g_ref.norm()) << fast.g.transpose() << "\nvs\n" << g_ref.transpose();
 }
 
 struct TrackerCase {

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <random>
 
+#include <Eigen/Cholesky>
+
+#include "slam/common/se3.h"
 #include "slam/metrics/pose_error.h"
 
 namespace regolith::slam {
@@ -89,6 +92,50 @@ TEST(PoseError, DriftOverDistanceAndTiltOfAKnownYawRateError) {
   EXPECT_NEAR(d.translation_percent, 100.0 * 0.5 * 10.0 * (10.0 * yaw_per_m) / 10.0, 0.01);
   EXPECT_NEAR(TiltRmse(est, gt), roll, 1e-9);
   EXPECT_EQ(DriftOverDistance(est, gt, 100.0).count, 0) << "a path shorter than the distance has no pairs";
+}
+
+}  // namespace
+}  // namespace regolith::slam
+
+namespace regolith::slam {
+namespace {
+
+// Pose errors drawn from N(0, Σ) as right perturbations, T_gt = T_est·Exp(ξ), give a mean NEES
+// of 6. Σ is anisotropic (1 cm along body x, 0.5 m along body y) and the poses are yawed by 90°,
+// so reading ξ as a left (world-frame) perturbation would swap the axes and blow the NEES up.
+TEST(PoseError, PoseNeesOfErrorsDrawnFromTheReportedCovarianceIsSix) {
+  Matrix6d cov = Matrix6d::Zero();
+  cov.diagonal() << 1e-4, 4e-4, 9e-4, 1e-4, 0.25, 4e-2;  // [rotation; translation]
+  cov(0, 4) = cov(4, 0) = 0.5 * std::sqrt(1e-4 * 0.25);   // correlated rotation and translation
+  const Eigen::LLT<Matrix6d> llt(cov);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n01;
+  std::vector<Eigen::Isometry3d> est, gt;
+  std::vector<Matrix6d> covs;
+  for (int i = 0; i < 4000; ++i) {
+    Vector6d z;
+    for (int k = 0; k < 6; ++k) z[k] = n01(rng);
+    const Vector6d xi = llt.matrixL() * z;
+    est.push_back(MakePose(M_PI / 2, 0.01 * i, 3.0, 0.0));
+    gt.push_back(Oplus(est.back(), xi));
+    covs.push_back(cov);
+  }
+  const NeesResult r = PoseNees(est, gt, covs);
+  EXPECT_EQ(r.count, 4000);
+  EXPECT_NEAR(r.mean, 6.0, 0.3) << "consistent covariance";
+  std::vector<Matrix6d> inflated(covs.size(), 4.0 * cov);
+  EXPECT_NEAR(PoseNees(est, gt, inflated).mean, 1.5, 0.1) << "a 4x covariance reads as 4x too large";
+}
+
+TEST(PoseError, PoseNeesLeavesOutPosesWithoutAPositiveDefiniteCovariance) {
+  const std::vector<Eigen::Isometry3d> est = {MakePose(0, 0, 0, 0), MakePose(0, 1, 0, 0), MakePose(0, 2, 0, 0)};
+  const std::vector<Eigen::Isometry3d> gt = {MakePose(0, 0, 0, 0), MakePose(0, 1.1, 0, 0), MakePose(0, 2, 0, 0)};
+  Matrix6d nan = Matrix6d::Identity();
+  nan(1, 1) = std::nan("");
+  const NeesResult r = PoseNees(est, gt, {Matrix6d::Zero(), Matrix6d::Identity() * 1e-2, nan});
+  EXPECT_EQ(r.count, 1);
+  EXPECT_NEAR(r.mean, 0.1 * 0.1 / 1e-2, 1e-9) << "0.1 m along x against σ² = 0.01 m²";
+  EXPECT_THROW(PoseNees(est, gt, {Matrix6d::Identity()}), std::invalid_argument);
 }
 
 }  // namespace
