@@ -42,6 +42,8 @@ int Run(const RunArgs& args) {
   const std::vector<slam::MatchingStrategy> strategies = ParseStrategies(args.strategies);
   const scenarios::SlamSettings settings = scenarios::ScenarioSlamSettings(s, args.odometry);
   PrepareWritableFolder(args.out);
+  // Taken now: a full run takes an hour, and the source tree may move on while it runs.
+  const std::string version = SoftwareVersion();
   if (args.save_dataset) {
     std::printf("saving the dataset to %s/dataset (rendered a second time for the files)\n", args.out.c_str());
     scenarios::SimulateToDataset(s, args.out + "/dataset", scenarios::SimulateOptions{});
@@ -69,7 +71,7 @@ int Run(const RunArgs& args) {
   const scenarios::ExpectResult expect = scenarios::CheckExpectations(s, evaluation);
   scenarios::WriteRunOutputs(s, run, args.out);
   scenarios::WriteFailureCases(run, evaluation, args.out + "/failures");
-  nlohmann::json report = scenarios::RunReportJson(s, run, evaluation, expect, SoftwareVersion());
+  nlohmann::json report = scenarios::RunReportJson(s, run, evaluation, expect, version);
   report["match_images"] = scenarios::WriteKeyframeMatchImages(run, evaluation, args.out + "/matches");
   scenarios::WriteReportJson(report, args.out);
   RunPlotScript(args.out);
