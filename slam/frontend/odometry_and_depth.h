@@ -1,9 +1,10 @@
 #pragma once
 // One frame's odometry and SGM depth, computed concurrently. The two are independent: the
 // odometry reads the images and the IMU (the VIO measures stereo depth of its own tracks by
-// left–right KLT), the depth reads only the images. On two cores a frame then costs about the
-// longer of the two instead of their sum. Both results are the same as computed one after the
-// other (each is deterministic and neither reads the other's state).
+// left–right KLT), the depth reads only the images. On two cores a frame can then cost less
+// than the sum of the two: both use OpenCV's TBB parallel loops, so how much they overlap varies
+// from frame to frame (`regolith bench vio` times both ways). The results are those of the two
+// computed one after the other (each is deterministic and neither reads the other's state).
 #include "slam/frontend/odometry.h"
 #include "slam/frontend/stereo_depth.h"
 
