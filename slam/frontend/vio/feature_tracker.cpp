@@ -1,6 +1,7 @@
 #include "slam/frontend/vio/feature_tracker.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -41,6 +42,25 @@ std::vector<uchar> TrackChecked(const std::vector<cv::Mat>& from, const std::vec
   return ok;
 }
 
+// log(I + 8) − G_σ * log(I + 8), as 128 + 200·(…) in 8 bits. Vignetting and exposure multiply
+// the image by a smooth gain: in the log an added smooth term, which the blur subtraction
+// removes (a linear ramp exactly), while the texture keeps its contrast. KLT assumes constant
+// brightness; cos⁴ vignetting alone changes a point's grey level by ~1 % per pixel of image
+// motion off axis, and the stereo pair sees each point at two field angles.
+cv::Mat Normalize(const cv::Mat& grey, double sigma_px) {
+  static const cv::Mat lut = [] {
+    cv::Mat t(1, 256, CV_32F);
+    for (int i = 0; i < 256; ++i) t.at<float>(i) = std::log(static_cast<float>(i) + 8.0f);
+    return t;
+  }();
+  cv::Mat log_image, blurred, out;
+  cv::LUT(grey, lut, log_image);
+  cv::GaussianBlur(log_image, blurred, cv::Size(), sigma_px, sigma_px, cv::BORDER_REFLECT);
+  cv::Mat detail = log_image - blurred;
+  detail.convertTo(out, CV_8U, 200.0, 128.0);
+  return out;
+}
+
 }  // namespace
 
 FeatureTracker::FeatureTracker(const FeatureTrackerConfig& config) : config_(config) {}
@@ -53,12 +73,16 @@ void FeatureTracker::Reset() {
 
 const std::vector<Track>& FeatureTracker::Process(const cv::Mat& left_in, const cv::Mat& right_in,
                                                   const cv::Matx33d* H_cur_prev) {
-  // Gain compensation: KLT assumes constant brightness, and auto exposure changes the gain from
-  // frame to frame. Both images are scaled so that the left mean stays at the first frame's.
+  // KLT assumes constant brightness, but auto exposure changes the gain from frame to frame and
+  // vignetting from pixel to pixel. Normalised images (Normalize) remove both; without them,
+  // both images are scaled so that the left mean stays at the first frame's.
   const double mean = std::max(1.0, cv::mean(left_in)[0]);
   if (previous_pyramid_.empty()) reference_mean_ = mean;
   cv::Mat left = left_in, right = right_in;
-  if (std::abs(mean - reference_mean_) > 0.5) {
+  if (config_.normalize_sigma_px > 0) {
+    left = Normalize(left_in, config_.normalize_sigma_px);
+    right = Normalize(right_in, config_.normalize_sigma_px);
+  } else if (std::abs(mean - reference_mean_) > 0.5) {
     left_in.convertTo(left, CV_8U, reference_mean_ / mean);
     right_in.convertTo(right, CV_8U, reference_mean_ / mean);
   }

@@ -24,11 +24,15 @@ struct FactorRef {
   std::vector<double*> blocks;
 };
 
-/// A state (non-landmark) parameter block: its ambient size and manifold (null: Euclidean).
+/// A state (non-landmark) parameter block: its ambient size, manifold (null: Euclidean) and
+/// optional first estimate, the point at which its Jacobians are evaluated (null: the current
+/// value). First-estimate Jacobians keep the linearised window's unobservable directions (yaw,
+/// position) unobservable (Huang, Mourikis & Roumeliotis 2010).
 struct StateBlock {
   double* data = nullptr;
   int ambient = 0;
   const ceres::Manifold* manifold = nullptr;
+  const double* linearization = nullptr;
   int tangent() const { return manifold ? manifold->TangentSize() : ambient; }
 };
 
@@ -37,13 +41,16 @@ struct ReducedSystem {
   std::vector<StateBlock> blocks;
   std::vector<int> offsets;  ///< tangent offset of each block in H
   Eigen::MatrixXd H;
-  Eigen::VectorXd g;
+  Eigen::VectorXd g;  ///< gradient at the linearisation points
   int Offset(const double* data) const;  ///< −1 when `data` is not a state block here
 };
 
-/// Linearises `factors` at the current parameter values. Every block of every factor is one
-/// of `states` or a landmark in `landmarks` (3 doubles each); other blocks throw
-/// std::logic_error. Landmarks with a singular H_ll (unobserved) are skipped.
+/// Linearises `factors`: residuals (and the robust loss) at the current parameter values,
+/// Jacobians at each state block's linearisation point (its first estimate, else its current
+/// value; landmarks at their current value). g is then moved to the linearisation points,
+/// g ← g − H·(x ⊟ x_lin), so that ½δᵀHδ + gᵀδ is the cost in δ = x ⊟ x_lin. Every block of
+/// every factor is one of `states` or a landmark in `landmarks` (3 doubles each); other blocks
+/// throw std::logic_error. Landmarks with a singular H_ll (unobserved) are skipped.
 ReducedSystem LinearizeAndEliminate(const std::vector<FactorRef>& factors, const std::vector<StateBlock>& states,
                                     const std::set<double*>& landmarks);
 

@@ -66,7 +66,8 @@ void MarginalizationPrior::Init(const std::vector<StateBlock>& blocks, const Eig
   for (const auto& b : blocks_) {
     offsets_.push_back(n);
     n += b.tangent();
-    linearization_.emplace_back(b.data, b.data + b.ambient);
+    const double* x_bar = b.linearization ? b.linearization : b.data;
+    linearization_.emplace_back(x_bar, x_bar + b.ambient);
     mutable_parameter_block_sizes()->push_back(b.ambient);
   }
   if (S_.cols() != n) throw std::invalid_argument("MarginalizationPrior: S does not match the blocks' tangent size");

@@ -23,6 +23,10 @@ struct FeatureTrackerConfig {
   double max_stereo_dy_px = 1.5;   ///< rectified stereo: |y_right − y_left| bound [px]
   double min_disparity_px = 1.0;   ///< stereo matches closer to infinity are dropped [px]
   double ransac_threshold_px = 1.0;  ///< epipolar RANSAC inlier distance [px]
+  /// Photometric normalisation: KLT and the detector see log(I + 8) minus its Gaussian blur of
+  /// this σ, so that vignetting and gain (smooth, multiplicative) do not bias the tracks [px];
+  /// 0 = off (KLT on the grey levels, a global gain compensation only).
+  double normalize_sigma_px = 8.0;
   template <class V>
   void VisitFields(V& v) {
     using config::Bound;
@@ -37,6 +41,8 @@ struct FeatureTrackerConfig {
     v.Num("max_stereo_dy_px", max_stereo_dy_px, "px", Bound::Positive(), "rectified stereo: |y_right - y_left| bound");
     v.Num("min_disparity_px", min_disparity_px, "px", Bound::Positive(), "stereo matches closer to infinity are dropped");
     v.Num("ransac_threshold_px", ransac_threshold_px, "px", Bound::Positive(), "epipolar RANSAC inlier distance");
+    v.Num("normalize_sigma_px", normalize_sigma_px, "px", Bound::Closed(0, 100),
+          "track on log(I + 8) minus its Gaussian blur of this sigma (vignetting, gain); 0 = off");
   }
   bool IsValid(std::string* why) const { return config::Validate(*this, why); }
 };

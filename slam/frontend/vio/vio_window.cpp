@@ -13,6 +13,13 @@ namespace {
 
 constexpr double kOutlierChi2 = 25.0;  // 5σ on the whitened reprojection residual
 
+void KeepFirstEstimate(WindowState* s) {
+  if (s->has_first_estimate) return;
+  std::copy(s->pose, s->pose + kPoseSize, s->pose_first);
+  std::copy(s->speed_bias, s->speed_bias + kSpeedBiasSize, s->speed_bias_first);
+  s->has_first_estimate = true;
+}
+
 bool Touches(const MarginalizationPrior& prior, const WindowState& s) {
   for (const auto& b : prior.blocks())
     if (b.data == s.pose || b.data == s.speed_bias) return true;
@@ -38,11 +45,12 @@ WindowState* VioWindow::StateAt(int64_t t_ns) const {
   return nullptr;
 }
 
-std::vector<StateBlock> VioWindow::StateBlocks() const {
+std::vector<StateBlock> VioWindow::StateBlocks(bool first_estimates) const {
   std::vector<StateBlock> blocks;
   for (const auto& s : states_) {
-    blocks.push_back({s->pose, kPoseSize, &pose_manifold_});
-    blocks.push_back({s->speed_bias, kSpeedBiasSize, nullptr});
+    const bool fe = first_estimates && s->has_first_estimate;
+    blocks.push_back({s->pose, kPoseSize, &pose_manifold_, fe ? s->pose_first : nullptr});
+    blocks.push_back({s->speed_bias, kSpeedBiasSize, nullptr, fe ? s->speed_bias_first : nullptr});
   }
   return blocks;
 }
@@ -56,8 +64,9 @@ void VioWindow::Start(int64_t t_ns, const Eigen::Isometry3d& T_odom_body, const 
   Eigen::Map<Eigen::Vector3d>(s->speed_bias) = velocity;
   Eigen::Map<Eigen::Vector3d>(s->speed_bias + 3) = gyro_bias;
   Eigen::Map<Eigen::Vector3d>(s->speed_bias + 6) = accel_bias;
+  KeepFirstEstimate(s.get());
   states_.push_back(std::move(s));
-  priors_.emplace_back(MarginalizationPrior::Diagonal(StateBlocks(), sigma));
+  priors_.emplace_back(MarginalizationPrior::Diagonal(StateBlocks(true), sigma));
 }
 
 void VioWindow::AddState(int64_t t_ns, std::shared_ptr<const ImuPreintegration> pre) {
@@ -181,7 +190,7 @@ WindowCovariance VioWindow::Covariance() const {
   std::set<double*> lms;
   for (const auto& [id, lm] : landmarks_)
     if (lm.obs.size() >= 2) lms.insert(const_cast<double*>(lm.xyz));
-  const ReducedSystem sys = LinearizeAndEliminate(Factors(false), StateBlocks(), lms);
+  const ReducedSystem sys = LinearizeAndEliminate(Factors(false), StateBlocks(true), lms);
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(sys.H);
   if (ldlt.info() != Eigen::Success) return out;
   const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(sys.H.rows(), sys.H.cols()));
@@ -207,8 +216,10 @@ void VioWindow::MarginalizeOldest() {
   std::set<double*> lms;
   for (const FactorRef& f : factors)
     for (double* b : f.blocks) touched.insert(b);
+  for (auto& s : states_)  // every state of the new prior is linearised at its first estimate from now on
+    if (touched.count(s->pose) || touched.count(s->speed_bias)) KeepFirstEstimate(s.get());
   std::vector<StateBlock> blocks;
-  for (const StateBlock& b : StateBlocks())
+  for (const StateBlock& b : StateBlocks(true))
     if (touched.count(b.data)) blocks.push_back(b);
   for (const auto& [id, lm] : landmarks_)
     if (touched.count(lm.xyz)) lms.insert(const_cast<double*>(lm.xyz));

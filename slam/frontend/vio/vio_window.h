@@ -9,6 +9,13 @@
 // (Schur complement, linear_system.h); a track that goes on is re-triangulated as a new
 // landmark in the next frame, so no measurement is counted twice.
 // Landmarks live in the odometry frame; the first state's prior fixes the gauge.
+// The covariance and the marginalisation linearise every state that is part of a prior at its
+// first estimate (first-estimate Jacobians, Huang, Mourikis & Roumeliotis 2010): linearised at
+// the current values instead, the prior and the newer factors disagree on the unobservable
+// directions, and the window gains information on yaw that no measurement gives. Ceres still
+// optimises with Jacobians at the current values. A landmark too weakly observed to eliminate
+// is left out with all its factors (linear_system.h): kept, it acted as a known point, and the
+// information on the global yaw jumped up to 13× in one frame on quick lab_long.
 #include <ceres/loss_function.h>
 
 #include <deque>
@@ -33,6 +40,11 @@ struct WindowState {
   double speed_bias[kSpeedBiasSize] = {};          ///< v_odom [m/s], b_g [rad/s], b_a [m/s²]
   std::shared_ptr<const ImuPreintegration> imu_from_previous;  ///< null for the oldest state
   std::unique_ptr<ceres::CostFunction> imu_cost, bias_cost;    ///< factors to the previous state
+  /// First estimate: pose and speed-bias when the state entered its first prior, the point at
+  /// which every linearisation of the window evaluates its Jacobians from then on.
+  bool has_first_estimate = false;
+  double pose_first[kPoseSize] = {0, 0, 0, 0, 0, 0, 1};
+  double speed_bias_first[kSpeedBiasSize] = {};
   Eigen::Isometry3d T() const { return GetPose(pose); }
   Eigen::Vector3d velocity() const { return Eigen::Vector3d(speed_bias); }
   Eigen::Vector3d gyro_bias() const { return Eigen::Vector3d(speed_bias + 3); }
@@ -83,7 +95,9 @@ class VioWindow {
     std::map<int64_t, Observation> obs;  ///< by state time
   };
   std::vector<FactorRef> Factors(bool only_touching_oldest) const;
-  std::vector<StateBlock> StateBlocks() const;
+  /// Pose and speed-bias blocks of every state; `first_estimates`: with their first estimates
+  /// as linearisation points (for the covariance and the marginalisation).
+  std::vector<StateBlock> StateBlocks(bool first_estimates = false) const;
   WindowState* StateAt(int64_t t_ns) const;
   bool Triangulate(const WindowState& state, const Track& track, double* xyz) const;
   void RemoveOutliers();
