@@ -46,16 +46,26 @@ std::vector<uchar> TrackChecked(const std::vector<cv::Mat>& from, const std::vec
 // the image by a smooth gain: in the log an added smooth term, which the blur subtraction
 // removes (a linear ramp exactly), while the texture keeps its contrast. KLT assumes constant
 // brightness; cos⁴ vignetting alone changes a point's grey level by ~1 % per pixel of image
-// motion off axis, and the stereo pair sees each point at two field angles.
+// motion off axis, and the stereo pair sees each point at two field angles. The blur is taken
+// at 1/4 resolution (two pyrDown, G_σ/4, bilinear back up; the smooth part loses nothing
+// there): a full-resolution σ = 8 px Gaussian took 13 ms per 688×512 pair.
 cv::Mat Normalize(const cv::Mat& grey, double sigma_px) {
   static const cv::Mat lut = [] {
     cv::Mat t(1, 256, CV_32F);
     for (int i = 0; i < 256; ++i) t.at<float>(i) = std::log(static_cast<float>(i) + 8.0f);
     return t;
   }();
-  cv::Mat log_image, blurred, out;
+  cv::Mat log_image, small, blurred, out;
   cv::LUT(grey, lut, log_image);
-  cv::GaussianBlur(log_image, blurred, cv::Size(), sigma_px, sigma_px, cv::BORDER_REFLECT);
+  const bool reduce = sigma_px >= 4.0 && grey.cols >= 64 && grey.rows >= 64;
+  if (reduce) {
+    cv::pyrDown(log_image, small);
+    cv::pyrDown(small, small);
+    cv::GaussianBlur(small, small, cv::Size(), sigma_px / 4.0, sigma_px / 4.0, cv::BORDER_REFLECT);
+    cv::resize(small, blurred, grey.size(), 0, 0, cv::INTER_LINEAR);
+  } else {
+    cv::GaussianBlur(log_image, blurred, cv::Size(), sigma_px, sigma_px, cv::BORDER_REFLECT);
+  }
   cv::Mat detail = log_image - blurred;
   detail.convertTo(out, CV_8U, 200.0, 128.0);
   return out;
