@@ -136,9 +136,9 @@ Accuracy Score(const Drive& d, double segment_m) {
   return a;
 }
 
-// Measured 2026-12-17 (seed 5, 41992ff): RPE over 5 m 0.41 % mean / 0.65 % worst, worst tilt
-// 0.34°, gyro bias error 0.28 mrad/s, no tracking loss, mean NEES 25. Before the tracker's
-// photometric normalisation: 1.57 % / 2.23 %, 0.52°, and one loss in the sharp turn at 15.4 s,
+// Measured 2026-12-17 (seed 5): RPE over 5 m 0.34 % mean / 0.52 % worst, worst tilt 0.41°,
+// gyro bias error 0.38 mrad/s, no tracking loss, mean NEES 25. Before the tracker's
+// photometric normalisation (240880d): 1.57 % / 2.23 %, 0.52°, and one loss in the sharp turn at 15.4 s,
 // whose 10°/1 m covariance then hid the overconfidence (NEES 6.3). The bounds leave the margin
 // of a CI test (the numbers move by ~0.3 % between builds: floating-point order changes which
 // tracks RANSAC keeps).
