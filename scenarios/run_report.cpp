@@ -140,6 +140,9 @@ Json RunReportJson(const Scenario& s, const ScenarioRunResult& run, const RunEva
                             {"drift_10m_segments", oa.drift_10m.count},
                             {"roll_pitch_rmse_deg", oa.tilt_rmse_deg},
                             {"nees_mean", oa.nees.mean},
+                            {"nees_rotation_mean", oa.nees.rotation_mean},
+                            {"nees_position_mean", oa.nees.position_mean},
+                            {"nees_yaw_mean", oa.nees.yaw_mean},
                             {"nees_poses", oa.nees.count}};
   j["slam_config"] = YamlToJson(SlamSettingsToYaml(run.settings));
   j["frames"] = run.frames;

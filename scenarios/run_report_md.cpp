@@ -1,4 +1,5 @@
 // report.md of `regolith run`: the paper-style table, the loop table, expectations, figures.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -84,13 +85,15 @@ std::string OdometryMarkdown(const Json& report) {
   const Json& o = report["odometry_accuracy"];
   std::ostringstream md;
   md << "\n## Odometry alone (" << report["odometry"].get<std::string>() << ", before loop closing)\n\n"
-     << "| drift over 10 m [%] | yaw drift [°/m] | roll/pitch RMSE [°] | NEES (6-dof, mean) | poses |\n"
+     << "| drift over 10 m [%] | yaw drift [°/m] | roll/pitch RMSE [°] | NEES 6-dof / rotation / position / yaw | poses |\n"
      << "|---|---|---|---|---|\n"
      << "| " << Number(o["drift_10m_percent"], "%.2f") << " | " << Number(o["yaw_drift_deg_per_m"], "%.3f") << " | "
-     << Number(o["roll_pitch_rmse_deg"], "%.3f") << " | " << Number(o["nees_mean"], "%.2f") << " | " << o["poses"]
-     << " |\n\n"
-     << "Drift is the mean over " << o["drift_10m_segments"] << " segments of 10 m of ground-truth path; the NEES is "
-     << "over " << o["nees_poses"] << " poses (6 for a consistent covariance).\n";
+     << Number(o["roll_pitch_rmse_deg"], "%.3f") << " | " << Number(o["nees_mean"], "%.2f") << " / "
+     << Number(o.value("nees_rotation_mean", NAN), "%.2f") << " / " << Number(o.value("nees_position_mean", NAN), "%.2f")
+     << " / " << Number(o.value("nees_yaw_mean", NAN), "%.2f") << " | " << o["poses"] << " |\n\n"
+     << "Drift is the mean over " << o["drift_10m_segments"] << " segments of 10 m of ground-truth path; the NEES (mean "
+     << "over " << o["nees_poses"] << " poses) is 6 / 3 / 3 / 1 for a consistent covariance (yaw: the world-frame "
+     << "heading error against its variance).\n";
   return md.str();
 }
 

@@ -191,16 +191,26 @@ NeesResult PoseNees(const std::vector<Eigen::Isometry3d>& T_world_est, const std
                                 std::to_string(cov.size()) + " covariances");
   }
   NeesResult r;
-  double sum = 0.0;
   for (size_t i = 0; i < T_world_est.size(); ++i) {
     if (!cov[i].allFinite()) continue;
     const Eigen::LLT<Matrix6d> llt(cov[i]);
     if (llt.info() != Eigen::Success) continue;  // Σ = 0 at the start, or not positive definite
     const Vector6d xi = Ominus(T_world_gt[i], T_world_est[i]);
-    sum += xi.dot(llt.solve(xi));
+    const Eigen::Vector3d phi = xi.head<3>(), rho = xi.tail<3>();
+    r.mean += xi.dot(llt.solve(xi));
+    r.rotation_mean += phi.dot(cov[i].topLeftCorner<3, 3>().llt().solve(phi));
+    r.position_mean += rho.dot(cov[i].bottomRightCorner<3, 3>().llt().solve(rho));
+    const Eigen::Matrix3d& R = T_world_est[i].linear();
+    const double yaw = (R * phi).z(), yaw_var = (R * cov[i].topLeftCorner<3, 3>() * R.transpose())(2, 2);
+    r.yaw_mean += yaw * yaw / yaw_var;
     ++r.count;
   }
-  r.mean = r.count ? sum / r.count : 0.0;
+  if (r.count) {
+    r.mean /= r.count;
+    r.rotation_mean /= r.count;
+    r.position_mean /= r.count;
+    r.yaw_mean /= r.count;
+  }
   return r;
 }
 

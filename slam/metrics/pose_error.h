@@ -71,9 +71,15 @@ double TiltRmse(const std::vector<Eigen::Isometry3d>& T_world_est, const std::ve
 /// for each pose whose Σ is positive definite, ξ = T_gt ⊖ T_est (so T_gt = T_est·Exp(ξ), the
 /// right perturbation of OdometryEstimate::cov, se3.h) and ξᵀ Σ⁻¹ ξ. The mean is the dimension,
 /// 6, for a consistent estimator; above it the covariance is too small, below it too large.
+/// The parts say where an inconsistency is: the rotation and the translation block alone (3 each
+/// when consistent) and the heading, the world-frame yaw of the rotation error R_est·φ against
+/// its variance (R_est·Σ_φ·R_estᵀ)_zz (1 when consistent).
 struct NeesResult {
-  double mean = 0.0;  ///< mean ξᵀ Σ⁻¹ ξ over `count` poses [-]
-  int count = 0;      ///< poses with a positive-definite Σ (the start, Σ = 0, is left out)
+  double mean = 0.0;           ///< mean ξᵀ Σ⁻¹ ξ over `count` poses [-]
+  double rotation_mean = 0.0;  ///< mean φᵀ Σ_φφ⁻¹ φ [-]
+  double position_mean = 0.0;  ///< mean ρᵀ Σ_ρρ⁻¹ ρ [-]
+  double yaw_mean = 0.0;       ///< mean of the world-frame yaw error² over its variance [-]
+  int count = 0;               ///< poses with a positive-definite Σ (the start, Σ = 0, is left out)
 };
 NeesResult PoseNees(const std::vector<Eigen::Isometry3d>& T_world_est, const std::vector<Eigen::Isometry3d>& T_world_gt,
                     const std::vector<Matrix6d>& cov);

@@ -51,6 +51,7 @@ TEST_P(RunQuick, MeetsItsExpectBlock) {
   EXPECT_GT(odo.nees.mean, 1.5) << "covariance too large for the drift";
   EXPECT_LT(odo.nees.mean, 24.0) << "covariance too small for the drift";
   EXPECT_EQ(report["odometry_accuracy"]["nees_mean"].get<double>(), odo.nees.mean);
+  EXPECT_EQ(report["odometry_accuracy"]["nees_yaw_mean"].get<double>(), odo.nees.yaw_mean);
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, RunQuick, ::testing::Values("lab", "lab_long", "lab_corridor", "etna"),

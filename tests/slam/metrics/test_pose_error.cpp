@@ -117,14 +117,32 @@ TEST(PoseError, PoseNeesOfErrorsDrawnFromTheReportedCovarianceIsSix) {
     for (int k = 0; k < 6; ++k) z[k] = n01(rng);
     const Vector6d xi = llt.matrixL() * z;
     est.push_back(MakePose(M_PI / 2, 0.01 * i, 3.0, 0.0));
+    if (i % 2) est.back().linear() *= Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();  // rolled
     gt.push_back(Oplus(est.back(), xi));
     covs.push_back(cov);
   }
   const NeesResult r = PoseNees(est, gt, covs);
   EXPECT_EQ(r.count, 4000);
   EXPECT_NEAR(r.mean, 6.0, 0.3) << "consistent covariance";
+  EXPECT_NEAR(r.rotation_mean, 3.0, 0.2);
+  EXPECT_NEAR(r.position_mean, 3.0, 0.2);
+  EXPECT_NEAR(r.yaw_mean, 1.0, 0.08) << "world-frame yaw error against its variance";
   std::vector<Matrix6d> inflated(covs.size(), 4.0 * cov);
   EXPECT_NEAR(PoseNees(est, gt, inflated).mean, 1.5, 0.1) << "a 4x covariance reads as 4x too large";
+}
+
+TEST(PoseError, PoseNeesYawIsTheWorldFrameHeadingOfTheRotationError) {
+  // A body rolled by 90°: its y axis is the world's vertical, so a rotation error about body y
+  // is a heading error, and one about body z is not.
+  Eigen::Isometry3d est = MakePose(0.4, 1.0, 2.0, 0.0);
+  est.linear() *= Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  Matrix6d cov = Matrix6d::Identity() * 1e-2;
+  cov.diagonal().head<3>() << 1e-4, 4e-4, 9e-4;
+  const Vector6d about_y = (Vector6d() << 0.0, 0.02, 0.0, 0.0, 0.0, 0.0).finished();
+  const Vector6d about_z = (Vector6d() << 0.0, 0.0, 0.03, 0.0, 0.0, 0.0).finished();
+  EXPECT_NEAR(PoseNees({est}, {Oplus(est, about_y)}, {cov}).yaw_mean, 0.02 * 0.02 / 4e-4, 1e-9);
+  EXPECT_NEAR(PoseNees({est}, {Oplus(est, about_z)}, {cov}).yaw_mean, 0.0, 1e-12);
+  EXPECT_NEAR(PoseNees({est}, {Oplus(est, about_z)}, {cov}).rotation_mean, 0.03 * 0.03 / 9e-4, 1e-9);
 }
 
 TEST(PoseError, PoseNeesLeavesOutPosesWithoutAPositiveDefiniteCovariance) {
@@ -135,6 +153,9 @@ TEST(PoseError, PoseNeesLeavesOutPosesWithoutAPositiveDefiniteCovariance) {
   const NeesResult r = PoseNees(est, gt, {Matrix6d::Zero(), Matrix6d::Identity() * 1e-2, nan});
   EXPECT_EQ(r.count, 1);
   EXPECT_NEAR(r.mean, 0.1 * 0.1 / 1e-2, 1e-9) << "0.1 m along x against σ² = 0.01 m²";
+  EXPECT_NEAR(r.position_mean, 1.0, 1e-9);
+  EXPECT_NEAR(r.rotation_mean, 0.0, 1e-12);
+  EXPECT_NEAR(r.yaw_mean, 0.0, 1e-12);
   EXPECT_THROW(PoseNees(est, gt, {Matrix6d::Identity()}), std::invalid_argument);
 }
 
