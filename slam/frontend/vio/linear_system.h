@@ -50,7 +50,8 @@ struct ReducedSystem {
 /// value; landmarks at their current value). g is then moved to the linearisation points,
 /// g ← g − H·(x ⊟ x_lin), so that ½δᵀHδ + gᵀδ is the cost in δ = x ⊟ x_lin. Every block of
 /// every factor is one of `states` or a landmark in `landmarks` (3 doubles each); other blocks
-/// throw std::logic_error. Landmarks with a singular H_ll (unobserved) are skipped.
+/// throw std::logic_error. A landmark with a singular H_ll (unobserved) is skipped with all its
+/// factors: their state terms without its Schur complement would fix it in the odometry frame.
 ReducedSystem LinearizeAndEliminate(const std::vector<FactorRef>& factors, const std::vector<StateBlock>& states,
                                     const std::set<double*>& landmarks);
 
