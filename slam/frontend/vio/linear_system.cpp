@@ -63,7 +63,8 @@ std::vector<const double*> LinearizationBlocks(const FactorRef& f, const std::ve
 bool EvaluateAt(const FactorRef& f, const std::vector<BlockInfo>& info, double* r, double** J) {
   const std::vector<const double*> lin = LinearizationBlocks(f, info);
   if (lin.empty()) return f.cost->Evaluate(f.blocks.data(), r, J);
-  std::vector<double> r_lin(f.cost->num_residuals());
+  thread_local std::vector<double> r_lin;  // the residual at the linearisation points is not used
+  r_lin.resize(f.cost->num_residuals());
   return f.cost->Evaluate(f.blocks.data(), r, nullptr) && f.cost->Evaluate(lin.data(), r_lin.data(), J);
 }
 
