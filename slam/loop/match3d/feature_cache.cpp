@@ -60,7 +60,8 @@ SubmapFeaturesPtr Match3dFeatureCache::Get(const Submap& submap, const Match3dCo
   }
   const Cloud empty;
   Entry entry{submap.first_t_ns, submap.last_t_ns,
-              ComputeSubmapFeatures(submap.id, submap.cloud ? *submap.cloud : empty, config)};
+              ComputeSubmapFeatures(submap.id, submap.cloud ? *submap.cloud : empty, config,
+                                    submap.T_world_submap.linear())};
   ++computed_;
   entries_[submap.id] = entry;
   return entry.features;

@@ -23,6 +23,10 @@ struct Match3dFeatureConfig {
   int max_keypoints = 1500;            ///< keep the most curved ones beyond this [-]
   double shot_radius_m = 0.4;          ///< CSHOT support radius [m]
   double lrf_radius_m = 0.4;           ///< BOARD local reference frame radius [m]
+  /// "board": BOARD frames estimated per keypoint; "world": every keypoint takes the world axes
+  /// at the submap's odometry origin (gravity-aligned, heading from odometry, so repeatable up to
+  /// the odometry's heading drift between the two submaps).
+  std::string lrf = "board";
   int flann_trees = 4;                 ///< hierarchical k-means trees of the descriptor index [-]
   template <class V>
   void VisitFields(V& v) {
@@ -40,6 +44,7 @@ struct Match3dFeatureConfig {
     v.Num("max_keypoints", max_keypoints, "-", Bound::Closed(1, 1e6), "most curved keypoints kept");
     v.Num("shot_radius_m", shot_radius_m, "m", Bound::Positive(), "CSHOT support radius");
     v.Num("lrf_radius_m", lrf_radius_m, "m", Bound::Positive(), "BOARD local reference frame radius");
+    v.Choice("lrf", lrf, {"board", "world"}, "keypoint frames: BOARD per keypoint, or the world axes at the submap origin");
     v.Num("flann_trees", flann_trees, "-", Bound::Closed(1, 64), "hierarchical k-means trees of the descriptor index");
   }
 };

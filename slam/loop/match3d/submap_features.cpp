@@ -108,17 +108,33 @@ class QuietPcl {
   pcl::console::VERBOSITY_LEVEL level_;
 };
 
-// BOARD frames and CSHOT descriptors (in those frames) of `keypoints` over the whole cloud.
+// The world axes expressed in the submap frame, as one frame per keypoint (PCL's rows: the x,
+// y and z axes in cloud coordinates, i.e. the rows of R_world_submap).
+void WorldFrames(size_t n, const Eigen::Matrix3d& R_world_submap, pcl::PointCloud<pcl::ReferenceFrame>& lrfs) {
+  pcl::ReferenceFrame rf;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int k = 0; k < 3; ++k) rf.rf[3 * axis + k] = static_cast<float>(R_world_submap(axis, k));
+  }
+  lrfs.assign(n, rf);
+}
+
+// Keypoint frames (BOARD, or the world axes) and CSHOT descriptors in those frames of
+// `keypoints` over the whole cloud.
 void Describe(const Cloud::Ptr& keypoints, SubmapFeatures& f, const Match3dFeatureConfig& config,
-              pcl::PointCloud<pcl::ReferenceFrame>::Ptr& lrfs, pcl::PointCloud<pcl::SHOT1344>& shot) {
+              const Eigen::Matrix3d& R_world_submap, pcl::PointCloud<pcl::ReferenceFrame>::Ptr& lrfs,
+              pcl::PointCloud<pcl::SHOT1344>& shot) {
   const QuietPcl quiet;
-  pcl::BOARDLocalReferenceFrameEstimation<pcl::PointXYZRGB, pcl::Normal, pcl::ReferenceFrame> board;
-  board.setInputCloud(keypoints);
-  board.setSearchSurface(f.cloud);
-  board.setInputNormals(f.normals);
-  board.setRadiusSearch(config.lrf_radius_m);
-  board.setFindHoles(true);
-  board.compute(*lrfs);
+  if (config.lrf == "world") {
+    WorldFrames(keypoints->size(), R_world_submap, *lrfs);
+  } else {
+    pcl::BOARDLocalReferenceFrameEstimation<pcl::PointXYZRGB, pcl::Normal, pcl::ReferenceFrame> board;
+    board.setInputCloud(keypoints);
+    board.setSearchSurface(f.cloud);
+    board.setInputNormals(f.normals);
+    board.setRadiusSearch(config.lrf_radius_m);
+    board.setFindHoles(true);
+    board.compute(*lrfs);
+  }
   pcl::SHOTColorEstimationOMP<pcl::PointXYZRGB, pcl::Normal, pcl::SHOT1344> cshot;
   cshot.setInputCloud(keypoints);
   cshot.setSearchSurface(f.cloud);
@@ -221,7 +237,8 @@ std::unique_ptr<DescriptorIndex> BuildDescriptorIndex(std::vector<float>& descri
   return index;
 }
 
-SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const Match3dConfig& config) {
+SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const Match3dConfig& config,
+                                        const Eigen::Matrix3d& R_world_submap) {
   // The features of a cloud never depend on what ran before (Match3d.FeaturesAndMatchAreRepeatable).
   // BOARD draws a random axis from the process-global std::rand() in degenerate neighbourhoods,
   // so reseed it here (the index reseeds its own draws); the 4175-vs-4174-point ICP clouds that
@@ -247,7 +264,7 @@ SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const
   if (!detected->empty()) {
     pcl::PointCloud<pcl::ReferenceFrame>::Ptr lrfs(new pcl::PointCloud<pcl::ReferenceFrame>);
     pcl::PointCloud<pcl::SHOT1344> shot;
-    Describe(detected, *f, config.features, lrfs, shot);
+    Describe(detected, *f, config.features, R_world_submap, lrfs, shot);
     KeepFinite(*detected, *lrfs, shot, config, *f);
   }
   if (f->keypoints->empty()) f->reason = "no_keypoints";

@@ -27,7 +27,7 @@ struct SubmapFeatures {
   Cloud::Ptr cloud;                              ///< downsampled copy, submap frame [m]
   pcl::PointCloud<pcl::Normal>::Ptr normals;     ///< normals + PCA curvature of `cloud`
   Cloud::Ptr keypoints;                          ///< keypoints with a finite descriptor [m]
-  pcl::PointCloud<pcl::ReferenceFrame>::Ptr lrfs;  ///< BOARD frames, one per keypoint
+  pcl::PointCloud<pcl::ReferenceFrame>::Ptr lrfs;  ///< keypoint frames (features.lrf), one per keypoint
   std::vector<float> descriptors;                ///< keypoints × kCshotSize, row-major [-]
   std::unique_ptr<DescriptorIndex> index;        ///< FLANN k-means trees over `descriptors` (BuildDescriptorIndex)
   pcl::PointCloud<pcl::PointNormal>::Ptr icp_cloud;  ///< ICP voxel copy with normals [m]
@@ -46,8 +46,10 @@ using SubmapFeaturesPtr = std::shared_ptr<const SubmapFeatures>;
 std::unique_ptr<DescriptorIndex> BuildDescriptorIndex(std::vector<float>& descriptors, size_t rows,
                                                       const Match3dConfig& config);
 
-/// Computes every feature of one submap cloud (given in the submap frame). Never throws on
-/// degenerate input: an empty or featureless cloud gives reason "no_keypoints".
-SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const Match3dConfig& config);
+/// Computes every feature of one submap cloud (given in the submap frame). R_world_submap, the
+/// submap's odometry orientation, gives the keypoint frames when config.features.lrf is "world".
+/// Never throws on degenerate input: an empty or featureless cloud gives reason "no_keypoints".
+SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const Match3dConfig& config,
+                                        const Eigen::Matrix3d& R_world_submap = Eigen::Matrix3d::Identity());
 
 }  // namespace regolith::slam

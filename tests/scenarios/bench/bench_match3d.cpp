@@ -5,6 +5,7 @@
 // with the highest overlap score is the pair benchmarked, its graph prior the prior.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -62,8 +63,10 @@ void Load(const std::string& dataset_dir) {
   for (const auto& p : dataset.ground_truth()) gt[p.t_ns] = p.T_world_body;
   const std::vector<Eigen::Isometry3d> origins = scenarios::GroundTruthOrigins({g_pair.query, g_pair.match}, gt);
   g_pair.T_query_match_gt = origins[0].inverse() * origins[1];
-  g_pair.query_features = slam::ComputeSubmapFeatures(g_pair.query->id, *g_pair.query->cloud, g_pair.config);
-  g_pair.match_features = slam::ComputeSubmapFeatures(g_pair.match->id, *g_pair.match->cloud, g_pair.config);
+  g_pair.query_features = slam::ComputeSubmapFeatures(g_pair.query->id, *g_pair.query->cloud, g_pair.config,
+                                                         g_pair.query->T_world_submap.linear());
+  g_pair.match_features = slam::ComputeSubmapFeatures(g_pair.match->id, *g_pair.match->cloud, g_pair.config,
+                                                         g_pair.match->T_world_submap.linear());
   std::printf("pair: submap %ld (%zu points, %zu keypoints) vs %ld (%zu points, %zu keypoints), overlap score %.2f\n",
               static_cast<long>(best->query_id), g_pair.query->cloud->size(), g_pair.query_features->size(),
               static_cast<long>(best->match_id), g_pair.match->cloud->size(), g_pair.match_features->size(),
@@ -80,7 +83,8 @@ double MatchSeconds(const slam::Match3dConfig& config) {
 void BM_Match3dSubmapFeatures(benchmark::State& state) {
   slam::SubmapFeaturesPtr f;
   for (auto _ : state) {
-    f = slam::ComputeSubmapFeatures(g_pair.query->id, *g_pair.query->cloud, g_pair.config);
+    f = slam::ComputeSubmapFeatures(g_pair.query->id, *g_pair.query->cloud, g_pair.config,
+                                                         g_pair.query->T_world_submap.linear());
     benchmark::DoNotOptimize(f);
   }
   state.counters["points"] = static_cast<double>(g_pair.query->cloud->size());
@@ -92,6 +96,33 @@ void BM_Match3dSubmapFeatures(benchmark::State& state) {
 // keypoints land within kRightM of each other under the true T_query_match; a match keypoint is
 // repeated when some query keypoint lies that close to it.
 constexpr double kRightM = 0.1;
+
+std::vector<int> g_ranks;  // descriptor rank of the true partner of each repeated query keypoint
+
+template <class InQuery, class Cloud>
+void RecordTrueRank(size_t i, int, const InQuery& in_query, const Cloud& q, const std::vector<float>& dq,
+                    const std::vector<float>& dm) {
+  const size_t n = dm.size() / slam::kCshotSize;
+  int partner = -1;
+  double nearest = kRightM;
+  for (size_t j = 0; j < n; ++j) {
+    const double d = (in_query(static_cast<int>(j)) - q[i].getVector3fMap().template cast<double>()).norm();
+    if (d < nearest) nearest = d, partner = static_cast<int>(j);
+  }
+  if (partner < 0) return;
+  const auto dist2 = [&](size_t j) {
+    double d2 = 0.0;
+    for (int k = 0; k < slam::kCshotSize; ++k) {
+      const double d = dq[i * slam::kCshotSize + k] - dm[j * slam::kCshotSize + k];
+      d2 += d * d;
+    }
+    return d2;
+  };
+  const double d_true = dist2(partner);
+  int rank = 0;
+  for (size_t j = 0; j < n; ++j) rank += dist2(j) < d_true;
+  g_ranks.push_back(rank);
+}
 
 void GroundTruthCounters(benchmark::State& state, const slam::DescriptorMatches& matches) {
   const auto& q = *g_pair.query_features->keypoints;
@@ -127,11 +158,19 @@ void GroundTruthCounters(benchmark::State& state, const slam::DescriptorMatches&
       if (d2 < best) second = best, best = d2, best_j = static_cast<int>(j);
       else if (d2 < second) second = d2;
     }
+    RecordTrueRank(i, best_j, in_query, q, dq, dm);
     if (best_j < 0 || best > 0.8 * 0.8 * second) continue;
     ++ratio_pass;
     ratio_right += (in_query(best_j) - q[i].getVector3fMap().cast<double>()).norm() < kRightM;
   }
   state.counters["ratio08_matches"] = ratio_pass;
+  std::sort(g_ranks.begin(), g_ranks.end());
+  int top5 = 0;
+  for (int r : g_ranks) top5 += r < 5;
+  state.counters["gt_true_partners"] = static_cast<double>(g_ranks.size());
+  state.counters["gt_true_in_top5"] = top5;
+  state.counters["gt_true_rank_median"] = g_ranks.empty() ? -1 : g_ranks[g_ranks.size() / 2];
+  g_ranks.clear();
   state.counters["ratio08_right"] = ratio_right;
   state.counters["gt_keypoints_in_overlap"] = seen;
 }
@@ -207,8 +246,8 @@ void BM_Match3dShotRadius(benchmark::State& state) {
   config.features.shot_radius_m = config.features.lrf_radius_m = state.range(0) / 100.0;
   slam::SubmapFeaturesPtr q, m;
   for (auto _ : state) {
-    q = slam::ComputeSubmapFeatures(g_pair.query->id, *g_pair.query->cloud, config);
-    m = slam::ComputeSubmapFeatures(g_pair.match->id, *g_pair.match->cloud, config);
+    q = slam::ComputeSubmapFeatures(g_pair.query->id, *g_pair.query->cloud, config, g_pair.query->T_world_submap.linear());
+    m = slam::ComputeSubmapFeatures(g_pair.match->id, *g_pair.match->cloud, config, g_pair.match->T_world_submap.linear());
   }
   const slam::SubmapFeaturesPtr saved_q = g_pair.query_features, saved_m = g_pair.match_features;
   g_pair.query_features = q, g_pair.match_features = m;

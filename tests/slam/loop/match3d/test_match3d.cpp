@@ -72,6 +72,30 @@ TEST(Match3d, RecoversAKnownTransformOfANoisyCopy) {
   EXPECT_EQ(r.result.modality, "3d");
 }
 
+// lrf: world, a 40° heading change: each submap's keypoint frames are the world axes at its own
+// origin (the query's origin is the world here, the match's is rotated by T_query_match), so the
+// descriptors of the same place agree and the transform is recovered. Frames taken in the submap's
+// own axes (heading ignored) or with the rotation inverted miss it by 40° or 80°.
+TEST(Match3d, WorldFramesRecoverALargeHeadingChange) {
+  Match3dConfig config;
+  config.features.lrf = "world";
+  const Cloud::Ptr scene = RockyScene(3);
+  const Eigen::Isometry3d T_query_match = Pose(0.25, -0.15, 0.05, 40.0 * kDeg);
+  const Cloud::Ptr query_cloud = MovedNoisy(*scene, Eigen::Isometry3d::Identity(), 0.002, 12);
+  const Cloud::Ptr match_cloud = MovedNoisy(*scene, T_query_match.inverse(), 0.002, 11);
+  const SubmapFeaturesPtr query = ComputeSubmapFeatures(0, *query_cloud, config, Eigen::Matrix3d::Identity());
+  const Match3dMatcher matcher(config);
+  const UncertainPose prior = Prior(T_query_match, 0.2, 1.0);
+  const SubmapFeaturesPtr match = ComputeSubmapFeatures(1, *match_cloud, config, T_query_match.linear());
+  const Match3dResult r = matcher.MatchFeatures(*query, *match, prior);
+  ASSERT_TRUE(r.result.accepted) << r.result.reason << " (correspondences " << r.correspondences << ")";
+  ExpectPoseNear(T_query_match, r.result.T_query_match, 1.0 * kDeg, 0.05, "40° heading change");
+  // The same clouds with the match's frames in its own axes: the descriptors are 40° apart.
+  const SubmapFeaturesPtr unaligned = ComputeSubmapFeatures(1, *match_cloud, config, Eigen::Matrix3d::Identity());
+  const Match3dResult u = matcher.MatchFeatures(*query, *unaligned, prior);
+  EXPECT_LT(u.votes, r.votes / 2) << "frames 40° apart agree on far fewer correspondences";
+}
+
 TEST(Match3d, PerfectFitCovarianceIsAtLeastTheFloor) {
   Match3dConfig config;
   const Cloud::Ptr scene = RockyScene(5);

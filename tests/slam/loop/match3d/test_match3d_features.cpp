@@ -61,6 +61,28 @@ TEST(Match3dFeatures, ObstaclesOnlyKeepsKeypointsAboveTheLocalGround) {
   EXPECT_LT(n_above, f->cloud->size() / 2) << "most of the scene is ground";
 }
 
+// lrf: world gives every keypoint the world axes in the submap frame: x_axis, y_axis, z_axis are
+// R_submap_world·e_x, ·e_y, ·e_z (the rows of R_world_submap), so the frame is the same physical
+// frame in every submap whatever its heading.
+TEST(Match3dFeatures, WorldFramesAreTheWorldAxesInTheSubmapFrame) {
+  Match3dConfig config;
+  config.features.lrf = "world";
+  const Eigen::Matrix3d R_world_submap =
+      (Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitX())).toRotationMatrix();
+  const SubmapFeaturesPtr f = ComputeSubmapFeatures(0, *RockyScene(3), config, R_world_submap);
+  ASSERT_GT(f->size(), 20u);
+  ASSERT_EQ(f->lrfs->size(), f->size());
+  const Eigen::Matrix3d R_submap_world = R_world_submap.transpose();
+  for (const auto& rf : f->lrfs->points) {
+    for (int axis = 0; axis < 3; ++axis) {
+      const Eigen::Vector3d expected = R_submap_world.col(axis);  // world axis `axis` in submap coordinates
+      const Eigen::Vector3d actual(rf.rf[3 * axis], rf.rf[3 * axis + 1], rf.rf[3 * axis + 2]);
+      ASSERT_LT((actual - expected).norm(), 1e-6) << "axis " << axis;
+    }
+  }
+  for (float v : f->descriptors) ASSERT_TRUE(std::isfinite(v));
+}
+
 TEST(Match3dFeatures, IssAlternativeFindsKeypoints) {
   Match3dConfig config;
   config.features.keypoints = "iss";
@@ -87,6 +109,21 @@ TEST(Match3dFeatures, SharedCacheComputesEachSubmapOnce) {
   other.features.shot_radius_m = 0.3;
   Match3dMatcher c(other, cache);
   EXPECT_THROW(c.OnSubmapClosed(s), std::logic_error) << "features of other settings must not be shared";
+}
+
+// The cache takes the world frames from the submap's odometry origin.
+TEST(Match3dFeatures, CachedWorldFramesComeFromTheSubmapOrigin) {
+  Match3dConfig config;
+  config.features.lrf = "world";
+  Match3dFeatureCache cache;
+  Submap s;
+  s.id = 0;
+  s.cloud = RockyScene(3);
+  s.T_world_submap.linear() = Eigen::AngleAxisd(2.0, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const SubmapFeaturesPtr f = cache.Get(s, config);
+  ASSERT_GT(f->size(), 0u);
+  const Eigen::Vector3d x_axis(f->lrfs->front().x_axis[0], f->lrfs->front().x_axis[1], f->lrfs->front().x_axis[2]);
+  EXPECT_LT((x_axis - s.T_world_submap.linear().transpose().col(0)).norm(), 1e-6);
 }
 
 TEST(Match3dConfig, InvalidValuesNameTheirField) {
