@@ -46,22 +46,28 @@ void WriteSubmapsCsv(const slam::BackEnd& pipeline, const std::string& path) {
   if (!os) throw std::runtime_error(path + ": write failed");
 }
 
+// A text field of a quoted CSV column: double quotes become single ones.
+std::string Unquoted(std::string text) {
+  for (char& ch : text)
+    if (ch == '"') ch = '\'';
+  return text;
+}
+
 // Covariance as its 21 upper-triangular entries, row-major, tangent [rotation, translation].
 void WriteConstraintsCsv(const slam::BackEnd& pipeline, const std::string& path) {
   std::ofstream os = OpenOut(path);
   os << "query_submap,match_submap,modality,overlap_score,accepted,reason,x,y,z,qx,qy,qz,qw";
   for (int i = 0; i < 6; ++i)
     for (int j = i; j < 6; ++j) os << ",cov_" << i << j;
-  os << '\n';
+  os << ",details\n";
   for (const auto& c : pipeline.constraints()) {
-    std::string reason = c.reason;
-    for (char& ch : reason) if (ch == '"') ch = '\'';
+    const std::string reason = Unquoted(c.reason);
     os << c.query_id << ',' << c.match_id << ',' << c.modality << ',' << c.overlap_score << ','
        << (c.accepted ? 1 : 0) << ",\"" << reason << "\",";
     WritePoseColumns(os, c.T_query_match);
     for (int i = 0; i < 6; ++i)
       for (int j = i; j < 6; ++j) os << ',' << c.cov(i, j);
-    os << '\n';
+    os << ",\"" << Unquoted(c.details) << "\"\n";
   }
   if (!os) throw std::runtime_error(path + ": write failed");
 }

@@ -39,6 +39,9 @@ struct MatchResult {
   Matrix6d cov = Matrix6d::Constant(std::numeric_limits<double>::quiet_NaN());
   double score = 0.0;        ///< matcher-specific quality (fitness, inlier ratio) [-]
   KeyframeEvidence evidence; ///< set by the kf matcher when accepted
+  /// The matcher's measured quantities ("votes=87 overlap=0.32 ..."), accepted or not, so that
+  /// constraints.csv shows how close each pair came to each threshold. Free-form, for people.
+  std::string details;
 };
 
 class LoopMatcher {

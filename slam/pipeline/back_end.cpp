@@ -156,6 +156,7 @@ void BackEnd::MatchCandidate(const Candidate& candidate) {
     r.cov = m.cov;
     r.score = m.score;
     r.evidence = m.evidence;
+    r.details = m.details;
     // Under `both`, each modality that accepts adds its own edge: two independent measurements.
     if (m.accepted) AddLoop(&r);
     constraints_.push_back(r);

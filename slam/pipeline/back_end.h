@@ -31,6 +31,7 @@ struct ConstraintRecord {
   double score = 0.0;        ///< matcher-specific quality [-]
   int edge_id = -1;          ///< pose-graph edge when accepted
   KeyframeEvidence evidence; ///< kf constraints: the keyframes and inlier features
+  std::string details;       ///< the matcher's measured quantities (MatchResult::details)
 };
 
 struct TimedPose {

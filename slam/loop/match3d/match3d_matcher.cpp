@@ -1,5 +1,6 @@
 #include "slam/loop/match3d/match3d_matcher.h"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "slam/loop/match3d/correspondences.h"
@@ -23,6 +24,18 @@ Match3dResult Rejected(Match3dResult r, const char* reason) {
 
 }  // namespace
 
+std::string Match3dDetails(const Match3dResult& r) {
+  char text[320];
+  int n = std::snprintf(text, sizeof text, "keypoints=%d/%d correspondences=%d hypotheses=%d consistent=%d",
+                        r.query_keypoints, r.match_keypoints, r.correspondences, r.hypotheses, r.consistent);
+  if (r.consistent > 0)
+    n += std::snprintf(text + n, sizeof text - n, " votes=%d mahalanobis2=%.2f fitness_m=%.4f overlap=%.3f", r.votes,
+                       r.mahalanobis2, r.icp.fitness_m, r.icp.overlap);
+  if (r.icp_mahalanobis2 > 0.0)
+    std::snprintf(text + n, sizeof text - n, " icp_mahalanobis2=%.2f", r.icp_mahalanobis2);
+  return text;
+}
+
 Match3dMatcher::Match3dMatcher(const Match3dConfig& config, std::shared_ptr<Match3dFeatureCache> cache)
     : config_(Checked(config)), cache_(cache ? std::move(cache) : std::make_shared<Match3dFeatureCache>()) {}
 
@@ -32,7 +45,9 @@ MatchResult Match3dMatcher::Match(const Submap& query, const Submap& match, cons
   // Get() returns the cached features; it computes them only if OnSubmapClosed was skipped.
   const SubmapFeaturesPtr q = cache_->Get(query, config_);
   const SubmapFeaturesPtr m = cache_->Get(match, config_);
-  return MatchFeatures(*q, *m, prior).result;
+  Match3dResult r = MatchFeatures(*q, *m, prior);
+  r.result.details = Match3dDetails(r);
+  return r.result;
 }
 
 // Paper §IV-A: correspondences -> Hough3D -> prior gate -> most voted -> ICP -> checks.

@@ -28,6 +28,10 @@ struct Match3dResult {
   IcpResult icp;
 };
 
+/// "keypoints=Q/M correspondences=.. hypotheses=.. consistent=.. votes=.. mahalanobis2=.. fitness_m=..
+/// overlap=.. icp_mahalanobis2=..": the stages that ran, for MatchResult::details.
+std::string Match3dDetails(const Match3dResult& r);
+
 class Match3dMatcher : public LoopMatcher {
  public:
   /// `cache` may be shared with other matchers of the same feature settings; nullptr: a

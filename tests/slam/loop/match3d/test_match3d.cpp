@@ -70,6 +70,11 @@ TEST(Match3d, RecoversAKnownTransformOfANoisyCopy) {
   EXPECT_TRUE(r.result.cov.allFinite());
   EXPECT_EQ(r.result.cov.llt().info(), Eigen::Success) << "covariance must be positive definite:\n" << r.result.cov;
   EXPECT_EQ(r.result.modality, "3d");
+  // constraints.csv's details column: the chosen hypothesis' votes and the ICP figures.
+  const std::string details = Match3dDetails(r);
+  EXPECT_NE(details.find(" votes=" + std::to_string(r.votes) + " "), std::string::npos) << details;
+  EXPECT_NE(details.find(" correspondences=" + std::to_string(r.correspondences) + " "), std::string::npos) << details;
+  EXPECT_NE(details.find(" icp_mahalanobis2="), std::string::npos) << details;
 }
 
 // lrf: world, a 40° heading change: each submap's keypoint frames are the world axes at its own
@@ -131,6 +136,7 @@ TEST(Match3d, WrongPriorIsPriorInconsistent) {
   EXPECT_FALSE(r.result.accepted);
   EXPECT_EQ(r.result.reason, "prior_inconsistent") << "hypotheses " << r.hypotheses;
   EXPECT_GT(r.hypotheses, 0) << "the true hypothesis is found, only the gate rejects it";
+  EXPECT_EQ(Match3dDetails(r).find("votes="), std::string::npos) << "no hypothesis was chosen: " << Match3dDetails(r);
   EXPECT_TRUE(r.result.cov.allFinite() && r.result.T_query_match.matrix().allFinite());
 }
 
