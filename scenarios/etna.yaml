@@ -46,9 +46,10 @@ quick:                         # CI form: small terrain and images, the same pat
   lighting:
     - {from_s: 0,  sun_azimuth_deg: 135, sun_elevation_deg: 35}
     - {from_s: 70, sun_azimuth_deg: 150, sun_elevation_deg: 32}
-  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-17 with `regolith run --quick`:
-  # both recall 0.67 (3d 0.33, kf 0.50), RMSE pos none 0.066 / both 0.039 m; precision 1.00 for every modality.
+  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-23 with `regolith run --quick`:
+  # both recall 1.00 (3d 0.83, kf 0.50), RMSE pos none 0.066 / both 0.041 m; precision 1.00 for every modality.
+  # (3d was 0.33 before 3D took world-axis keypoint frames and GICP, issue 7.)
   expect:
-    3d: {loop_precision: 1.0, loop_recall_min: 0.15}  # at least 1 of the 6 pairs
+    3d: {loop_precision: 1.0, loop_recall_min: 0.5}   # 3 of the 6 pairs
     kf: {loop_precision: 1.0, loop_recall_min: 0.3}
-    both: {loop_precision: 1.0, loop_recall_min: 0.3, rmse_pos_below: none}
+    both: {loop_precision: 1.0, loop_recall_min: 0.5, rmse_pos_below: none}

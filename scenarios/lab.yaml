@@ -27,9 +27,10 @@ quick:
       - stop: {duration_s: 2}
       - waypoints: [[1.5, -1.5], [1.5, 1.5], [-1.5, 1.5], [-1.5, -1.2]]
       - revisit: {segment: 1, lateral_offset_m: 0.2}
-  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-17 with `regolith run --quick` (CI log of c228cee):
-  # both recall 1.00 (3d 0.00, kf 1.00), RMSE pos none 0.036 / both 0.030 m; precision 1.00 for every modality.
+  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-23 with `regolith run --quick`:
+  # both recall 1.00 (3d 1.00, kf 1.00), RMSE pos none 0.036 / both 0.029 m; precision 1.00 for every modality.
+  # (3d was 0.00, both pairs no_cluster, before world-axis keypoint frames and GICP, issue 7.)
   expect:
-    3d: {loop_precision: 1.0}  # no 3D recall floor: 3D closes neither of the 2 pairs (both no_cluster; issue 7)
+    3d: {loop_precision: 1.0, loop_recall_min: 0.5}  # 1 of the 2 pairs
     kf: {loop_precision: 1.0, loop_recall_min: 0.5}
     both: {loop_precision: 1.0, loop_recall_min: 0.5, rmse_pos_below: none}

@@ -33,9 +33,10 @@ quick:
       - turn_in_place: {angle_deg: 180}
       - revisit: {segment: 2, reverse: true}
       - revisit: {segment: 1, lateral_offset_m: 0.2}
-  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-16 with `regolith run --quick`:
-  # both recall 0.40 (3d 0.20, kf 0.40), RMSE pos none 0.048 / both 0.029 m; precision 1.00 for every modality.
+  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-23 with `regolith run --quick`:
+  # both recall 0.80 (3d 0.80, kf 0.40), RMSE pos none 0.048 / both 0.027 m; precision 1.00 for every modality.
+  # (3d was 0.20 before world-axis keypoint frames and GICP, issue 7.)
   expect:
-    3d: {loop_precision: 1.0, loop_recall_min: 0.15}  # at least 1 of the 5 pairs
+    3d: {loop_precision: 1.0, loop_recall_min: 0.4}   # 2 of the 5 pairs
     kf: {loop_precision: 1.0, loop_recall_min: 0.3}
-    both: {loop_precision: 1.0, loop_recall_min: 0.3, rmse_pos_below: none}
+    both: {loop_precision: 1.0, loop_recall_min: 0.4, rmse_pos_below: none}

@@ -34,9 +34,10 @@ quick:
       - waypoints: [[2, -2], [2, 2], [-2, 2], [-2, -1.7]]
       - figure_eight: {center: [0, 0], radius_m: 1}
       - revisit: {segment: 1, lateral_offset_m: -0.2}
-  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-16 with `regolith run --quick`:
-  # both recall 0.31 (3d 0.12, kf 0.25), RMSE pos none 0.037 / both 0.027 m; precision 1.00 for every modality.
+  # CI thresholds (tests/scenarios/run_quick), measured 2026-12-23 with `regolith run --quick`:
+  # both recall 0.56 (3d 0.56, kf 0.25), RMSE pos none 0.037 / both 0.028 m; precision 1.00 for every modality.
+  # (3d was 0.12 before world-axis keypoint frames and GICP, issue 7.)
   expect:
-    3d: {loop_precision: 1.0, loop_recall_min: 0.06}  # at least 1 of the 16 pairs
+    3d: {loop_precision: 1.0, loop_recall_min: 0.3}   # 5 of the 16 pairs
     kf: {loop_precision: 1.0, loop_recall_min: 0.2}
-    both: {loop_precision: 1.0, loop_recall_min: 0.25, rmse_pos_below: none}
+    both: {loop_precision: 1.0, loop_recall_min: 0.3, rmse_pos_below: none}

@@ -78,15 +78,16 @@ TEST(ScenarioMatch3d, QuickLabLongAcceptsLoopsAndNoneIsWrong) { ExpectLoopsAndNo
 
 TEST(ScenarioMatch3d, QuickEtnaAcceptsLoopsAndNoneIsWrong) { ExpectLoopsAndNoneWrong(Etna3dRun()); }
 
-// Quick etna: the best pair (5-1, overlap score 0.96) is accepted 0.061 m and 1.20° off
-// (measured 2026-12-17).
+// Quick etna: the best pair (5-1, overlap score 0.95) is accepted 0.049 m and 1.53° off
+// (measured 2026-12-23 in the run; this test's own prior may give a slightly different pose).
 TEST(ScenarioMatch3d, EtnaBestOverlappingRevisitPairIsAcceptedAndAccurate) {
   ExpectBestPairAcceptedAndAccurate(Etna3dRun());
 }
 
 // KNOWN FAILURE in the lab, disabled so that CI lands: on quick lab_long the best pair (7-4) is
-// rejected with `no_cluster` (the lab floor and its few rock replicas give CSHOT little to
-// match), and the accepted loops are 0.14-0.17 m off, not within 10 cm (issue 7).
+// rejected with `no_cluster`: submap 7, the short last one, has 159 keypoints and 88 descriptor
+// matches (2026-12-23, world frames and GICP; the 9 loops that are accepted are 0.02-0.12 m and
+// 0.17-1.63° off, all correct; issue 7).
 TEST(ScenarioMatch3d, DISABLED_LabLongBestOverlappingRevisitPairIsAcceptedAndAccurate) {
   ExpectBestPairAcceptedAndAccurate(LabLong3dRun());
 }

@@ -23,10 +23,12 @@ struct Match3dFeatureConfig {
   int max_keypoints = 1500;            ///< keep the most curved ones beyond this [-]
   double shot_radius_m = 0.4;          ///< CSHOT support radius [m]
   double lrf_radius_m = 0.4;           ///< BOARD local reference frame radius [m]
-  /// "board": BOARD frames estimated per keypoint; "world": every keypoint takes the world axes
-  /// at the submap's odometry origin (gravity-aligned, heading from odometry, so repeatable up to
-  /// the odometry's heading drift between the two submaps).
-  std::string lrf = "board";
+  /// "world": every keypoint takes the world axes at the submap's odometry origin (gravity-aligned,
+  /// heading from odometry, so repeatable up to the odometry's heading drift between the two
+  /// submaps); "board": BOARD frames estimated per keypoint, which do not repeat on rock and
+  /// sand (quick lab_long best pair: the true partner's descriptor rank median 202 of 1500 with
+  /// BOARD, 86 with world frames; 3D loop recall of the quick forms in the issue 7 note).
+  std::string lrf = "world";
   int flann_trees = 4;                 ///< hierarchical k-means trees of the descriptor index [-]
   template <class V>
   void VisitFields(V& v) {
@@ -59,10 +61,16 @@ struct Match3dConfig {
   int min_correspondences = 8;         ///< fewer descriptor matches: too_few_correspondences [-]
   double hough_bin_m = 0.3;            ///< Hough3DGrouping bin size (and its RANSAC inlier threshold) [m]
   double hough_threshold = 5.0;        ///< Hough3DGrouping minimum votes of a cluster [-]
-  double prior_quantile = 0.997;       ///< χ²(6) quantile of the prior gate [-]
+  double prior_quantile = 0.997;       ///< χ²(6) quantile of the prior gate of the Hough hypotheses [-]
+  /// χ²(6) quantile of the gate of the ICP-refined pose against the prior (σ of both) [-]. Tighter
+  /// than the hypotheses' gate, which must pass Hough's coarse poses: on full etna the one false
+  /// constraint (0.38 m off) had 14.7, the 16 correct ones at most 10.5 (quick forms: 8.6).
+  double icp_prior_quantile = 0.95;
   double hypothesis_sigma_rad = 0.035; ///< σ of a Hough hypothesis' rotation, added to the prior [rad]
   double hypothesis_sigma_m = 0.1;     ///< σ of a Hough hypothesis' translation, added to the prior [m]
-  std::string icp = "point_to_plane";  ///< "point_to_plane" or "gicp"
+  /// "gicp" or "point_to_plane". GICP: quick etna 6 of 6 accepted correct (point-to-plane: one
+  /// 3.05° off), quick lab_long 9 of 9 (5), rotation errors about halved, and half the time.
+  std::string icp = "gicp";
   double icp_voxel_m = 0.1;            ///< clouds downsampled to this for ICP [m]
   double icp_max_corr_m = 0.3;         ///< ICP correspondence distance (also for overlap) [m]
   int icp_iterations = 40;             ///< ICP maximum iterations [-]
@@ -83,7 +91,8 @@ struct Match3dConfig {
     v.Num("min_correspondences", min_correspondences, "-", Bound::Closed(3, 1e6), "minimum descriptor matches");
     v.Num("hough_bin_m", hough_bin_m, "m", Bound::Positive(), "Hough3DGrouping bin size");
     v.Num("hough_threshold", hough_threshold, "-", Bound::Positive(), "Hough3DGrouping minimum votes");
-    v.Num("prior_quantile", prior_quantile, "-", Bound::Open(0, 1), "χ²(6) quantile of the prior gate");
+    v.Num("prior_quantile", prior_quantile, "-", Bound::Open(0, 1), "χ²(6) quantile of the prior gate of the hypotheses");
+    v.Num("icp_prior_quantile", icp_prior_quantile, "-", Bound::Open(0, 1), "χ²(6) quantile of the gate of the ICP pose against the prior");
     v.Angle("hypothesis_sigma_deg", hypothesis_sigma_rad, Bound::Positive(), "σ of a hypothesis' rotation in the gate");
     v.Num("hypothesis_sigma_m", hypothesis_sigma_m, "m", Bound::Positive(), "σ of a hypothesis' translation in the gate");
     v.Choice("icp", icp, {"point_to_plane", "gicp"}, "ICP variant");

@@ -83,7 +83,7 @@ Match3dResult Match3dMatcher::MatchFeatures(const SubmapFeatures& query, const S
   if (r.icp.overlap < config_.min_overlap) return Rejected(r, "low_overlap");
   if (r.icp.fitness_m > config_.max_fitness_m) return Rejected(r, "icp_fitness");
   r.icp_mahalanobis2 = RefinedMahalanobis2(prior, {r.icp.T_query_match, r.icp.cov});
-  if (r.icp_mahalanobis2 > ChiSquare6Quantile(config_.prior_quantile)) return Rejected(r, "icp_prior_inconsistent");
+  if (r.icp_mahalanobis2 > ChiSquare6Quantile(config_.icp_prior_quantile)) return Rejected(r, "icp_prior_inconsistent");
   r.result.accepted = true;
   r.result.cov = r.icp.cov;
   return r;

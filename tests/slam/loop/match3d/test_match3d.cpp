@@ -152,11 +152,29 @@ TEST(Match3d, AnIcpResultFarFromAConfidentPriorIsRejected) {
   EXPECT_FALSE(r.result.accepted);
   EXPECT_EQ(r.result.reason, "icp_prior_inconsistent") << "hypotheses " << r.hypotheses << ", consistent " << r.consistent;
   ExpectPoseNear(pair.T_query_match, r.icp.T_query_match, 1.0 * kDeg, 0.05, "ICP found the true pose");
-  EXPECT_GT(r.icp_mahalanobis2, ChiSquare6Quantile(config.prior_quantile));
+  EXPECT_GT(r.icp_mahalanobis2, ChiSquare6Quantile(config.icp_prior_quantile));
   // The same prior at the truth: accepted, and its refined pose is well inside the gate.
   const Match3dResult ok = matcher.MatchFeatures(*pair.query, *pair.match, Prior(pair.T_query_match, 0.01, 0.05));
   EXPECT_TRUE(ok.result.accepted) << ok.result.reason;
   EXPECT_LT(ok.icp_mahalanobis2, 3.0);
+}
+
+// The refined pose has its own gate (icp_prior_quantile), tighter than the hypotheses' one
+// (prior_quantile), which must pass Hough's coarse poses: a prior 0.3 m off passes the
+// hypotheses' gate either way, and the ICP gate's quantile alone decides.
+TEST(Match3d, TheIcpGateHasItsOwnQuantile) {
+  Match3dConfig config;
+  config.hypothesis_sigma_m = 0.5;
+  const Pair pair = MovedPair(config);
+  const UncertainPose prior = Prior(pair.T_query_match * Pose(0.3, 0.0, 0.0, 0.0), 0.01, 0.05);
+  config.icp_prior_quantile = 0.999;
+  const Match3dResult loose = Match3dMatcher(config).MatchFeatures(*pair.query, *pair.match, prior);
+  ASSERT_TRUE(loose.result.accepted) << loose.result.reason;
+  ASSERT_GT(loose.icp_mahalanobis2, ChiSquare6Quantile(0.5)) << "the offset must reach the tight gate";
+  config.icp_prior_quantile = 0.5;
+  const Match3dResult tight = Match3dMatcher(config).MatchFeatures(*pair.query, *pair.match, prior);
+  EXPECT_EQ(tight.result.reason, "icp_prior_inconsistent") << "icp_mahalanobis2 " << tight.icp_mahalanobis2;
+  EXPECT_GT(tight.consistent, 0) << "the hypotheses' gate (prior_quantile 0.997) passed it";
 }
 
 TEST(Match3d, NoOverlapIsRejectedWithAReason) {

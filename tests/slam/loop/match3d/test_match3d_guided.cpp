@@ -27,7 +27,10 @@ struct Pair {
 
 const Pair& MovedPair() {
   static const Pair pair = [] {
-    const Match3dConfig config;
+    // BOARD frames: ambiguous descriptors, which the guided search is for. With the default
+    // world-axis frames the plain search is already right for 50 of 55 on this copy.
+    Match3dConfig config;
+    config.features.lrf = "board";
     const Cloud::Ptr scene = testing::RockyScene(3);
     Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
     T.linear() = Eigen::AngleAxisd(5.0 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix();
