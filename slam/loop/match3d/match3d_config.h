@@ -64,12 +64,13 @@ struct Match3dConfig {
   double prior_quantile = 0.997;       ///< χ²(6) quantile of the prior gate of the Hough hypotheses [-]
   /// χ²(6) quantile of the gate of the ICP-refined pose against the prior (σ of both) [-]. Tighter
   /// than the hypotheses' gate, which must pass Hough's coarse poses: on full etna the one false
-  /// constraint (0.38 m off) had 14.7, the 16 correct ones at most 10.5 (quick forms: 8.6).
+  /// constraint (0.38 m off) had 14.7, the 16 correct ones at most 10.5 (quick forms: 9.6).
   double icp_prior_quantile = 0.95;
   double hypothesis_sigma_rad = 0.035; ///< σ of a Hough hypothesis' rotation, added to the prior [rad]
   double hypothesis_sigma_m = 0.1;     ///< σ of a Hough hypothesis' translation, added to the prior [m]
-  /// "gicp" or "point_to_plane". GICP: quick etna 6 of 6 accepted correct (point-to-plane: one
-  /// 3.05° off), quick lab_long 9 of 9 (5), rotation errors about halved, and half the time.
+  /// "gicp" or "point_to_plane". GICP: quick etna 7 of 7 accepted correct (point-to-plane: one
+  /// 3.05° off), quick lab_long 9 of 9 (5), mean position error 0.11 -> 0.07 m (etna) and
+  /// 0.15 -> 0.08 m (lab_long), rotation errors alike, and half the matching time.
   std::string icp = "gicp";
   double icp_voxel_m = 0.1;            ///< clouds downsampled to this for ICP [m]
   double icp_max_corr_m = 0.3;         ///< ICP correspondence distance (also for overlap) [m]
