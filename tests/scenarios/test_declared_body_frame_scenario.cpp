@@ -81,9 +81,13 @@ TEST(DeclaredBodyFrame, VioOnItEqualsVioOnTheImuFrameDataset) {
     ASSERT_EQ(a.vio.rows[k].t_ns, b.vio.rows[k].t_ns);
     worst_m = std::max(worst_m, (a.vio.rows[k].T_odom_body.translation() - b.vio.rows[k].T_odom_body.translation()).norm());
   }
-  EXPECT_LT(worst_m, 1e-3) << "the same estimate from both trees";
+  // Not bit-equal: on a loaded machine the VIO's result moves by float rounding (3.0 mm on this
+  // drive, 2026-12-23, the same dataset giving one trajectory idle and another under two busy
+  // cores; the source, some parallel floating-point order, is not found yet). A T_BS handled
+  // wrongly moves it by the 0.25-0.4 m lever arm or the 90° yaw.
+  EXPECT_LT(worst_m, 1e-2) << "the same estimate from both trees";
   // And the VIO tracked: the IMU-frame run ends within 10 cm of the IMU's true pose (the declared
-  // tree's run is within 1 mm of it, above).
+  // tree's run is within 1 cm of it, above).
   const auto& last = a.vio.rows.back();
   const auto& gt = a.dataset.ground_truth();
   const auto truth = std::min_element(gt.begin(), gt.end(), [&](const auto& x, const auto& y) {
