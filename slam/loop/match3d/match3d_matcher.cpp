@@ -25,14 +25,18 @@ Match3dResult Rejected(Match3dResult r, const char* reason) {
 }  // namespace
 
 std::string Match3dDetails(const Match3dResult& r) {
-  char text[320];
-  int n = std::snprintf(text, sizeof text, "keypoints=%d/%d correspondences=%d hypotheses=%d consistent=%d",
-                        r.query_keypoints, r.match_keypoints, r.correspondences, r.hypotheses, r.consistent);
+  std::string text;
+  const auto append = [&text](const char* format, auto... values) {
+    char piece[160];
+    std::snprintf(piece, sizeof piece, format, values...);  // truncates, never overflows
+    text += piece;
+  };
+  append("keypoints=%d/%d correspondences=%d hypotheses=%d consistent=%d", r.query_keypoints, r.match_keypoints,
+         r.correspondences, r.hypotheses, r.consistent);
   if (r.consistent > 0)
-    n += std::snprintf(text + n, sizeof text - n, " votes=%d mahalanobis2=%.2f fitness_m=%.4f overlap=%.3f", r.votes,
-                       r.mahalanobis2, r.icp.fitness_m, r.icp.overlap);
-  if (r.icp_mahalanobis2 > 0.0)
-    std::snprintf(text + n, sizeof text - n, " icp_mahalanobis2=%.2f", r.icp_mahalanobis2);
+    append(" votes=%d mahalanobis2=%.2f fitness_m=%.4f overlap=%.3f", r.votes, r.mahalanobis2, r.icp.fitness_m,
+           r.icp.overlap);
+  if (r.icp_mahalanobis2 > 0.0) append(" icp_mahalanobis2=%.2f", r.icp_mahalanobis2);
   return text;
 }
 
