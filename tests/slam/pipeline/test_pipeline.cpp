@@ -262,6 +262,7 @@ class BrokenMatcher : public LoopMatcher {
     MatchResult r;
     r.accepted = true;
     r.T_query_match = prior.T;  // cov left at its NaN default
+    r.details = "broken=1";
     return r;
   }
 };
@@ -300,6 +301,7 @@ TEST(Pipeline, AnInvalidMatcherResultIsRecordedAsRejected) {
   for (const auto& c : pipeline.constraints()) {
     EXPECT_FALSE(c.accepted);
     EXPECT_NE(c.reason.find("covariance"), std::string::npos) << c.reason;
+    EXPECT_EQ(c.details, "broken=1") << "the matcher's figures reach the record (constraints.csv)";
   }
 }
 
