@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
 #include <map>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "slam/loop/match3d/match3d_matcher.h"
 #include "tests/scenarios/scenario_fixture.h"
@@ -82,6 +86,45 @@ TEST(ScenarioMatch3d, QuickEtnaAcceptsLoopsAndNoneIsWrong) { ExpectLoopsAndNoneW
 // (measured 2026-12-23 in the run; this test's own prior may give a slightly different pose).
 TEST(ScenarioMatch3d, EtnaBestOverlappingRevisitPairIsAcceptedAndAccurate) {
   ExpectBestPairAcceptedAndAccurate(Etna3dRun());
+}
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> fields;
+  std::istringstream in(line);
+  for (std::string field; std::getline(in, field, ',');) {
+    if (field.size() >= 2 && field.front() == '"' && field.back() == '"') field = field.substr(1, field.size() - 2);
+    fields.push_back(field);
+  }
+  return fields;
+}
+
+// constraints.csv as a user reads it: one row per candidate pair, and its `details` column holds
+// the 3D matcher's figures (ICP's prior distance only on the rows that passed ICP).
+TEST(ScenarioMatch3d, QuickLabLongConstraintsCsvCarriesTheMatchersDetails) {
+  const SimulatedRun& run = LabLong3dRun();
+  std::ifstream csv(run.slam_dir + "/constraints.csv");
+  ASSERT_TRUE(csv) << run.slam_dir << "/constraints.csv";
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  const std::vector<std::string> header = SplitCsv(line);
+  ASSERT_EQ(header.back(), "details");
+  ASSERT_EQ(header.at(4), "accepted");
+  size_t rows = 0;
+  int accepted = 0;
+  while (std::getline(csv, line)) {
+    const std::vector<std::string> row = SplitCsv(line);
+    ASSERT_EQ(row.size(), header.size()) << line;
+    const std::string& details = row.back();
+    EXPECT_EQ(details.rfind("keypoints=", 0), 0u) << line;
+    if (row[4] == "1") {
+      ++accepted;
+      EXPECT_NE(details.find(" votes="), std::string::npos) << line;
+      EXPECT_NE(details.find(" icp_mahalanobis2="), std::string::npos) << line;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, run.slam.pipeline->constraints().size());
+  EXPECT_GE(accepted, 1);
 }
 
 // KNOWN FAILURE in the lab, disabled so that CI lands: on quick lab_long the best pair (7-4) is

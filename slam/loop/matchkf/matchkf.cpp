@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace regolith::slam {
@@ -21,6 +22,15 @@ MatchResult Rejected(const std::string& reason) {
   r.reason = reason;
   return r;
 }
+
+template <typename... Values>
+void Append(std::string* text, const char* format, Values... values) {
+  char piece[160];
+  std::snprintf(piece, sizeof piece, format, values...);  // truncates, never overflows
+  *text += piece;
+}
+
+constexpr double kDegPerRad = 180.0 / M_PI;
 
 }  // namespace
 
@@ -80,16 +90,28 @@ MatchResult KfMatcher::VerifyPair(const Submap& query, const Submap& match, cons
   const std::vector<Correspondence> pairs = MatchKeyframeFeatures(
       k0, *cache_->Get(k0.id), k1, *cache_->Get(k1.id), config_.max_hamming, config_.nn_ratio);
   const KeyframePoseResult pose = EstimateKeyframePose(pairs, k1.K, config_);
-  if (!pose.accepted) return Rejected(pose.reason);
+  std::string details;
+  Append(&details, " pair=%d/%d score=%.4f matches=%d inliers=%d coherent=%d", k1.id, k0.id, pair.score,
+         pose.matches, pose.inliers, pose.coherent);
+  if (!pose.accepted) {
+    MatchResult r = Rejected(pose.reason);
+    r.details = details;
+    return r;
+  }
   // Step 7: T_s1_s0 = T_s1_k1 · T_k1_k0 · T_s0_k0⁻¹, covariance to first order.
   const UncertainPose s1_k1{k1.T_submap_kf, k1.cov_submap_kf};
   const UncertainPose k1_k0{pose.T_k1_k0, pose.cov};
   const UncertainPose s0_k0{k0.T_submap_kf, k0.cov_submap_kf};
   const UncertainPose s1_s0 = Compose(Compose(s1_k1, k1_k0), Inverse(s0_k0));
   const Eigen::Vector2d roll_pitch = RollPitch(s1_s0.T.linear());
-  if (std::abs(roll_pitch.x()) > config_.max_roll_pitch_rad || std::abs(roll_pitch.y()) > config_.max_roll_pitch_rad)
-    return Rejected("roll_pitch");
+  Append(&details, " roll_deg=%.2f pitch_deg=%.2f", roll_pitch.x() * kDegPerRad, roll_pitch.y() * kDegPerRad);
+  if (std::abs(roll_pitch.x()) > config_.max_roll_pitch_rad || std::abs(roll_pitch.y()) > config_.max_roll_pitch_rad) {
+    MatchResult r = Rejected("roll_pitch");
+    r.details = details;
+    return r;
+  }
   MatchResult r;
+  r.details = details;
   r.accepted = true;
   r.modality = "kf";
   r.T_query_match = s1_s0.T;
@@ -103,15 +125,26 @@ MatchResult KfMatcher::VerifyPair(const Submap& query, const Submap& match, cons
 
 MatchResult KfMatcher::Match(const Submap& query, const Submap& match, const UncertainPose& prior) {
   (void)prior;
-  if (query.keyframes.empty() || match.keyframes.empty()) return Rejected("no_keyframes");
+  std::string summary;
+  Append(&summary, "keyframes=%zu/%zu", query.keyframes.size(), match.keyframes.size());
+  if (query.keyframes.empty() || match.keyframes.empty()) {
+    MatchResult r = Rejected("no_keyframes");
+    r.details = summary;
+    return r;
+  }
   std::string reason;
   const std::vector<PairScore> pairs = SelectPairs(query, match, &reason);
+  Append(&summary, " selected=%zu", pairs.size());
   MatchResult furthest = Rejected(reason);
+  int verified = 0;
   for (const PairScore& pair : pairs) {
     MatchResult r = VerifyPair(query, match, pair);
-    if (r.accepted) return r;
-    if (StepOf(r.reason) > StepOf(furthest.reason)) furthest = r;
+    ++verified;
+    if (r.accepted || StepOf(r.reason) > StepOf(furthest.reason)) furthest = r;
+    if (r.accepted) break;
   }
+  Append(&summary, " verified=%d", verified);
+  furthest.details = summary + furthest.details;  // the pair that went furthest (or was accepted)
   return furthest;
 }
 

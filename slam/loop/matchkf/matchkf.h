@@ -11,6 +11,9 @@
 //       to first order, the same information once the keyframe nodes are marginalised.
 // Rejections carry bow_window, bow_global_threshold, too_few_matches, pnp_inliers,
 // depth_coherence, refinement_not_converged or roll_pitch (the furthest step any pair reached).
+// MatchResult::details: "keyframes=Q/M selected=N verified=V", then for the pair accepted or gone
+// furthest " pair=K1/K0 score=S matches=.. inliers=.. coherent=..", and " roll_deg=.. pitch_deg=.."
+// once its pose was refined (keyframe ids; score is the BoW L1 score).
 #include <memory>
 #include <string>
 

@@ -2,6 +2,9 @@
 // the roll/pitch check, the BoW cache computed once and shared, per-instance thresholds.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
 #include "slam/loop/bow/vocabulary_io.h"
 #include "slam/loop/matchkf/matchkf.h"
 #include "tests/slam/loop/matchkf/keyframe_scene.h"
@@ -130,7 +133,40 @@ TEST(KfMatcher, TheFirstEvaluationAloneFailsTheGlobalThreshold) {
   s.newer.keyframes.erase(s.newer.keyframes.begin());  // keep only keyframes that match
   s.newer.keyframes.resize(1);
   KfMatcher matcher(MatchKfConfig{}, PlaneCache());
-  EXPECT_EQ(RunMatch(s, &matcher).reason, "bow_global_threshold");
+  const MatchResult r = RunMatch(s, &matcher);
+  EXPECT_EQ(r.reason, "bow_global_threshold");
+  EXPECT_EQ(r.details, "keyframes=1/3 selected=0 verified=0");
+}
+
+// The number after `key=` in a MatchResult::details text (NaN when the key is absent).
+double DetailValue(const std::string& details, const std::string& key) {
+  const size_t at = details.find(" " + key + "=");
+  return at == std::string::npos ? std::nan("") : std::stod(details.substr(at + key.size() + 2));
+}
+
+// constraints.csv's `details` column for kf: the keyframe counts, how many pairs the BoW steps
+// let through and were verified, and the figures of the pair that was accepted (or went furthest).
+TEST(KfMatcher, DetailsNameTheVerifiedPairAndItsCounts) {
+  const TwoSubmaps s = MakeSubmaps(0.0);
+  KfMatcher matcher(MatchKfConfig{}, PlaneCache());
+  const MatchResult r = RunMatch(s, &matcher);
+  ASSERT_TRUE(r.accepted) << r.reason;
+  EXPECT_EQ(r.details.rfind("keyframes=3/3 selected=", 0), 0u) << r.details;
+  const std::string pair =
+      " pair=" + std::to_string(r.evidence.query_keyframe_id) + "/" + std::to_string(r.evidence.match_keyframe_id) + " ";
+  EXPECT_NE(r.details.find(pair), std::string::npos) << r.details;
+  EXPECT_GE(DetailValue(r.details, "verified"), 1.0) << r.details;
+  EXPECT_LE(DetailValue(r.details, "verified"), DetailValue(r.details, "selected")) << r.details;
+  EXPECT_GE(DetailValue(r.details, "coherent"), static_cast<double>(r.evidence.features.size())) << r.details;
+  EXPECT_LE(DetailValue(r.details, "coherent"), DetailValue(r.details, "inliers")) << r.details;
+  EXPECT_LE(DetailValue(r.details, "inliers"), DetailValue(r.details, "matches")) << r.details;
+  EXPECT_NEAR(DetailValue(r.details, "roll_deg"), 0.0, 0.5) << r.details;
+
+  const TwoSubmaps tilted = MakeSubmaps(5.0 * M_PI / 180.0);
+  KfMatcher strict(MatchKfConfig{}, PlaneCache());
+  const MatchResult t = RunMatch(tilted, &strict);
+  ASSERT_EQ(t.reason, "roll_pitch");
+  EXPECT_NEAR(std::abs(DetailValue(t.details, "roll_deg")), 5.0, 0.5) << "the rejected pair's roll: " << t.details;
 }
 
 TEST(KfMatcher, ConfigAndVocabularyErrorsAreNamed) {
