@@ -25,8 +25,15 @@ struct IcpResult {
   double fitness_m = 0.0;    ///< mean |point-to-plane residual| over the overlap [m]
   double overlap = 0.0;      ///< overlapping fraction of the smaller cloud [-]
   int overlapping = 0;       ///< overlapping match points [-]
+  int iterations = 0;        ///< ICP iterations run [-]
   Matrix6d cov = Matrix6d::Zero();  ///< Σ of T_query_match (see the header comment)
 };
+
+/// The per-submap part of ICP, computed once with the features: the kd-tree over f->icp_cloud
+/// and, for GICP, PCL's per-point covariances (pcl::GeneralizedIterativeClosestPoint's own
+/// computeCovariances, so a pair gives the same result as if GICP computed them itself). Each
+/// pair used to rebuild both trees and both covariance sets.
+void PrepareIcpSearch(SubmapFeatures* f, const Match3dConfig& config);
 
 /// Refines T_init (T_query_match) by ICP of match.icp_cloud onto query.icp_cloud.
 IcpResult RefineIcp(const SubmapFeatures& query, const SubmapFeatures& match, const Eigen::Isometry3d& T_init,

@@ -75,6 +75,11 @@ struct Match3dConfig {
   double icp_voxel_m = 0.1;            ///< clouds downsampled to this for ICP [m]
   double icp_max_corr_m = 0.3;         ///< ICP correspondence distance (also for overlap) [m]
   int icp_iterations = 40;             ///< ICP maximum iterations [-]
+  /// ICP stops once an iteration moves the translation by less than this [m] (GICP also stops
+  /// on a rotation change below 2e-3). The best quick lab_long pair: 8 GICP iterations and 0.47 s
+  /// at 1e-4 m, 23 and 1.9 s at 1e-8 m, the results 3.5 mm and 0.03° apart (error against the
+  /// truth 76.5 and 73.1 mm, 0.15 and 0.17°).
+  double icp_epsilon_m = 1e-4;
   double max_fitness_m = 0.05;         ///< mean point-to-plane residual of the overlap, at most [m]
   double overlap_dist_m = 0.1;         ///< a point overlaps when its neighbour is this close [m]
   double min_overlap = 0.3;            ///< overlapping fraction of the smaller cloud, at least [-]
@@ -100,6 +105,7 @@ struct Match3dConfig {
     v.Num("icp_voxel_m", icp_voxel_m, "m", Bound::Positive(), "voxel of the ICP clouds");
     v.Num("icp_max_corr_m", icp_max_corr_m, "m", Bound::Positive(), "ICP correspondence distance");
     v.Num("icp_iterations", icp_iterations, "-", Bound::Closed(1, 1000), "ICP maximum iterations");
+    v.Num("icp_epsilon_m", icp_epsilon_m, "m", Bound::Positive(), "ICP stops when an iteration moves the translation less");
     v.Num("max_fitness_m", max_fitness_m, "m", Bound::Positive(), "maximum mean residual after ICP");
     v.Num("overlap_dist_m", overlap_dist_m, "m", Bound::Positive(), "overlap neighbour distance");
     v.Num("min_overlap", min_overlap, "-", Bound::OpenClosed(0, 1), "minimum overlapping fraction");

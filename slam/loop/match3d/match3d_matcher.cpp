@@ -34,8 +34,8 @@ std::string Match3dDetails(const Match3dResult& r) {
   append("keypoints=%d/%d correspondences=%d hypotheses=%d consistent=%d", r.query_keypoints, r.match_keypoints,
          r.correspondences, r.hypotheses, r.consistent);
   if (r.consistent > 0)
-    append(" votes=%d mahalanobis2=%.2f fitness_m=%.4f overlap=%.3f", r.votes, r.mahalanobis2, r.icp.fitness_m,
-           r.icp.overlap);
+    append(" votes=%d mahalanobis2=%.2f icp_iterations=%d fitness_m=%.4f overlap=%.3f", r.votes, r.mahalanobis2,
+           r.icp.iterations, r.icp.fitness_m, r.icp.overlap);
   if (r.icp_mahalanobis2 > 0.0) append(" icp_mahalanobis2=%.2f", r.icp_mahalanobis2);
   return text;
 }

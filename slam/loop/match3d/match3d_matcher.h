@@ -28,7 +28,7 @@ struct Match3dResult {
   IcpResult icp;
 };
 
-/// "keypoints=Q/M correspondences=.. hypotheses=.. consistent=.. votes=.. mahalanobis2=.. fitness_m=..
+/// "keypoints=Q/M correspondences=.. hypotheses=.. consistent=.. votes=.. mahalanobis2=.. icp_iterations=.. fitness_m=..
 /// overlap=.. icp_mahalanobis2=..": the stages that ran, for MatchResult::details.
 std::string Match3dDetails(const Match3dResult& r);
 

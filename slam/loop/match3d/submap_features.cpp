@@ -10,6 +10,7 @@
 #include <cmath>
 #include <map>
 
+#include "slam/loop/match3d/icp_refine.h"
 #include "slam/loop/match3d/keypoints.h"
 
 namespace regolith::slam {
@@ -251,6 +252,7 @@ SubmapFeaturesPtr ComputeSubmapFeatures(int submap_id, const Cloud& cloud, const
   f->keypoints.reset(new Cloud);
   f->lrfs.reset(new pcl::PointCloud<pcl::ReferenceFrame>);
   f->icp_cloud = IcpCloud(*f->cloud, config);
+  PrepareIcpSearch(f.get(), config);
   if (f->cloud->size() < 10) {
     f->reason = "no_keypoints";
     return f;

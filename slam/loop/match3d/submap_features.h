@@ -6,6 +6,7 @@
 #include <flann/flann.hpp>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
+#include <pcl/search/kdtree.h>
 
 #include <memory>
 #include <string>
@@ -20,6 +21,9 @@ namespace regolith::slam {
 constexpr int kCshotSize = 1344;
 
 using DescriptorIndex = flann::Index<flann::L2<float>>;
+using IcpTree = pcl::search::KdTree<pcl::PointNormal>;
+/// PCL GICP's per-point plane covariances (its MatricesVector).
+using GicpCovariances = std::vector<Eigen::Matrix3d, Eigen::aligned_allocator<Eigen::Matrix3d>>;
 
 struct SubmapFeatures {
   int submap_id = -1;
@@ -31,6 +35,8 @@ struct SubmapFeatures {
   std::vector<float> descriptors;                ///< keypoints × kCshotSize, row-major [-]
   std::unique_ptr<DescriptorIndex> index;        ///< FLANN k-means trees over `descriptors` (BuildDescriptorIndex)
   pcl::PointCloud<pcl::PointNormal>::Ptr icp_cloud;  ///< ICP voxel copy with normals [m]
+  IcpTree::Ptr icp_tree;                         ///< kd-tree over icp_cloud (null when it is empty)
+  std::shared_ptr<GicpCovariances> gicp_covariances;  ///< of icp_cloud's points when icp is gicp, else null
   int detected_keypoints = 0;                    ///< before dropping NaN descriptors/LRFs
   std::string reason;                            ///< "no_keypoints" when unusable, else empty
   size_t size() const { return keypoints ? keypoints->size() : 0; }

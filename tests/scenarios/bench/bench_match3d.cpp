@@ -18,6 +18,8 @@
 #include "scenarios/simulate.h"
 #include "slam/loop/match3d/correspondences.h"
 #include "slam/loop/match3d/guided_correspondences.h"
+#include "slam/loop/match3d/hypotheses.h"
+#include "slam/loop/match3d/icp_refine.h"
 #include "slam/loop/match3d/match3d_matcher.h"
 
 namespace regolith {
@@ -182,6 +184,28 @@ void PairCounters(benchmark::State& state, const slam::Match3dResult& r) {
   state.counters["votes"] = r.votes;
   state.counters["fitness_m"] = r.icp.fitness_m;
   state.counters["overlap"] = r.icp.overlap;
+  const Eigen::Isometry3d error = g_pair.T_query_match_gt.inverse() * r.result.T_query_match;
+  state.counters["error_mm"] = 1000.0 * error.translation().norm();  // against the exact relative pose
+  state.counters["error_deg"] = Eigen::AngleAxisd(error.linear()).angle() * 180.0 / M_PI;
+}
+
+// Where a pair's time goes: each stage of MatchFeatures timed once on its own [ms] (wall clock).
+void StageCounters(benchmark::State& state, const slam::Match3dConfig& config) {
+  const auto ms_since = [](std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  };
+  const slam::SubmapFeatures &q = *g_pair.query_features, &m = *g_pair.match_features;
+  auto t0 = std::chrono::steady_clock::now();
+  const slam::DescriptorMatches matches = slam::MatchDescriptors(q, m, config, config.exact_search);
+  state.counters["stage_descriptors_ms"] = ms_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  std::vector<slam::Hypothesis> hypotheses = slam::GroupCorrespondences(q, m, matches.correspondences, config);
+  slam::GateByPrior(g_pair.prior, config, &hypotheses);
+  state.counters["stage_hough_ms"] = ms_since(t0);
+  const auto best = std::find_if(hypotheses.begin(), hypotheses.end(), [](const auto& h) { return h.consistent; });
+  t0 = std::chrono::steady_clock::now();
+  benchmark::DoNotOptimize(slam::RefineIcp(q, m, best == hypotheses.end() ? g_pair.prior.T : best->T_query_match, config));
+  state.counters["stage_icp_ms"] = ms_since(t0);
 }
 
 void BM_Match3dPair(benchmark::State& state) {
@@ -192,6 +216,7 @@ void BM_Match3dPair(benchmark::State& state) {
     benchmark::DoNotOptimize(r);
   }
   PairCounters(state, r);
+  StageCounters(state, g_pair.config);
   const auto approx = slam::MatchDescriptors(*g_pair.query_features, *g_pair.match_features, g_pair.config, false);
   const auto exact = slam::MatchDescriptors(*g_pair.query_features, *g_pair.match_features, g_pair.config, true);
   state.counters["agreement"] = slam::Agreement(approx, exact);  // same NN as exact search [-]

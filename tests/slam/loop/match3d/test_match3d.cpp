@@ -227,6 +227,56 @@ TEST(Match3d, IcpFitnessAndOverlapThresholdsReject) {
   EXPECT_EQ(Match3dMatcher(config).MatchFeatures(*pair.query, *pair.match, prior).result.reason, "low_overlap");
 }
 
+// A SubmapFeatures holding only the ICP part of `f`, with or without the cached GICP covariances.
+std::shared_ptr<SubmapFeatures> IcpOnly(const SubmapFeatures& f, bool with_covariances) {
+  auto out = std::make_shared<SubmapFeatures>();
+  out->icp_cloud = f.icp_cloud;
+  out->icp_tree = f.icp_tree;
+  if (with_covariances) out->gicp_covariances = f.gicp_covariances;
+  return out;
+}
+
+// icp_epsilon_m ends ICP once a step moves the pose less than that; the result is that of a far
+// tighter epsilon to within a millimetre, in fewer iterations, for both variants. (Point-to-plane
+// ICP also stops on PCL's rotation threshold, so on this pair it takes the epsilon squared or not
+// alike; icp_refine.cpp passes it squared, as PCL documents.)
+TEST(Match3d, IcpStopsAtItsEpsilonWithTheResultOfATightOne) {
+  for (const std::string variant : {"gicp", "point_to_plane"}) {
+    SCOPED_TRACE(variant);
+    Match3dConfig config;
+    config.icp = variant;
+    config.icp_iterations = 200;
+    const Pair pair = MovedPair(config);
+    const Eigen::Isometry3d T_init = pair.T_query_match * Pose(0.06, -0.04, 0.02, 1.5 * kDeg);
+    config.icp_epsilon_m = 1e-4;
+    const IcpResult loose = RefineIcp(*pair.query, *pair.match, T_init, config);
+    config.icp_epsilon_m = 1e-9;
+    const IcpResult tight = RefineIcp(*pair.query, *pair.match, T_init, config);
+    ASSERT_TRUE(loose.converged && tight.converged);
+    EXPECT_LT(loose.iterations, tight.iterations);
+    ExpectPoseNear(tight.T_query_match, loose.T_query_match, 0.05 * kDeg, 0.001, "1e-4 m against 1e-9 m");
+    ExpectPoseNear(pair.T_query_match, loose.T_query_match, 0.5 * kDeg, 0.02, "against the truth");
+  }
+}
+
+// The GICP covariances cached with the features (PrepareIcpSearch) are GICP's own: a pair gives
+// the pose it gives when GICP computes them per pair.
+TEST(Match3d, CachedGicpCovariancesGiveGicpsOwnResult) {
+  const Match3dConfig config;
+  const Pair pair = MovedPair(config);
+  ASSERT_TRUE(pair.query->gicp_covariances && pair.match->gicp_covariances);
+  EXPECT_EQ(pair.query->gicp_covariances->size(), pair.query->icp_cloud->size());
+  const Eigen::Isometry3d T_init = pair.T_query_match * Pose(0.05, 0.03, 0.0, 1.0 * kDeg);
+  const IcpResult cached = RefineIcp(*pair.query, *pair.match, T_init, config);
+  const IcpResult own = RefineIcp(*IcpOnly(*pair.query, false), *IcpOnly(*pair.match, false), T_init, config);
+  ASSERT_TRUE(cached.converged && own.converged);
+  EXPECT_EQ(cached.iterations, own.iterations);
+  ExpectPoseNear(own.T_query_match, cached.T_query_match, 1e-6, 1e-6, "cached against per-pair covariances");
+  Match3dConfig point_to_plane = config;
+  point_to_plane.icp = "point_to_plane";
+  EXPECT_FALSE(ComputeSubmapFeatures(0, *pair.query->cloud, point_to_plane)->gicp_covariances) << "only GICP uses them";
+}
+
 TEST(Match3d, ApproximateSearchAgreesWithExactSearch) {
   const Match3dConfig config;
   const Pair pair = MovedPair(config);
