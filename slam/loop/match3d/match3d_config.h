@@ -57,7 +57,10 @@ struct Match3dConfig {
   double max_descriptor_dist2 = 0.25;  ///< squared L2 distance of a CSHOT correspondence, at most [-]
   int flann_checks = 256;              ///< leaves visited per approximate query [-]
   bool exact_search = false;           ///< exact kd-tree instead of FLANN (baseline; slow) [-]
-  bool guided = false;                 ///< nearest descriptor only among keypoints the prior allows (guided_correspondences.h) [-]
+  /// Nearest descriptor only among keypoints the prior allows (guided_correspondences.h) [-].
+  /// Quick forms, world frames + GICP (2026-12-24): accepted and all correct, guided / plain,
+  /// etna 8 / 7, lab_long 10 / 9, lab_corridor 5 / 4. Off until measured at full size.
+  bool guided = false;
   int min_correspondences = 8;         ///< fewer descriptor matches: too_few_correspondences [-]
   double hough_bin_m = 0.3;            ///< Hough3DGrouping bin size (and its RANSAC inlier threshold) [m]
   double hough_threshold = 5.0;        ///< Hough3DGrouping minimum votes of a cluster [-]
