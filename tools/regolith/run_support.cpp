@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "regolith_build_version.h"
+
 namespace regolith::tools {
 namespace {
 
@@ -51,12 +53,7 @@ std::vector<slam::MatchingStrategy> ParseStrategies(const std::string& list) {
   return out;
 }
 
-std::string SoftwareVersion() {
-  int status = 0;
-  const std::string v =
-      Capture("git -C " + Quoted(REGOLITH_SOURCE_DIR) + " describe --always --dirty --tags 2>/dev/null", &status);
-  return status == 0 && !v.empty() ? v : "unknown (no git checkout at " REGOLITH_SOURCE_DIR ")";
-}
+std::string SoftwareVersion() { return REGOLITH_BUILD_VERSION; }
 
 namespace {
 

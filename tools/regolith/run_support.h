@@ -12,7 +12,8 @@ namespace regolith::tools {
 std::vector<slam::MatchingStrategy> ParseStrategies(const std::string& list);
 /// `s` in single quotes for a POSIX shell ('\'' for a quote inside).
 std::string Quoted(const std::string& s);
-/// `git describe --always --dirty` of the source tree, or the version configured at build time.
+/// `git describe --always --dirty --tags` of the source tree when this binary was built
+/// (cmake/WriteVersion.cmake), so a copied or older binary reports its own version.
 std::string SoftwareVersion();
 /// Runs tools/plot_report.py on out_dir/report.json; prints why when it cannot (no python3 or
 /// matplotlib) and returns false — the report is still complete without the figures.
