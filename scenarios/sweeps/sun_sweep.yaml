@@ -7,5 +7,5 @@ grid:
   lighting.revisit.sun_azimuth_delta_deg: [0, 30, 60, 90, 120, 150, 180]
 seeds: [21, 22, 23]
 timeout_s: 7200
-quick:                  # the base's quick form (small scenes), the same grid: ~25 min on 2 cores
+quick:                  # the base's quick form (small scenes), the same grid: ~5 min on 2 cores (--jobs 2, 2026-12-24)
   timeout_s: 1200
