@@ -1,8 +1,8 @@
 #include "slam/loop/match3d/match3d_matcher.h"
 
-#include <cstdio>
 #include <stdexcept>
 
+#include "slam/common/append_format.h"
 #include "slam/loop/match3d/correspondences.h"
 #include "slam/loop/match3d/guided_correspondences.h"
 #include "slam/loop/match3d/hypotheses.h"
@@ -26,17 +26,12 @@ Match3dResult Rejected(Match3dResult r, const char* reason) {
 
 std::string Match3dDetails(const Match3dResult& r) {
   std::string text;
-  const auto append = [&text](const char* format, auto... values) {
-    char piece[160];
-    std::snprintf(piece, sizeof piece, format, values...);  // truncates, never overflows
-    text += piece;
-  };
-  append("keypoints=%d/%d correspondences=%d hypotheses=%d consistent=%d", r.query_keypoints, r.match_keypoints,
-         r.correspondences, r.hypotheses, r.consistent);
+  AppendFormat(&text, "keypoints=%d/%d correspondences=%d hypotheses=%d consistent=%d", r.query_keypoints,
+               r.match_keypoints, r.correspondences, r.hypotheses, r.consistent);
   if (r.consistent > 0)
-    append(" votes=%d mahalanobis2=%.2f icp_iterations=%d fitness_m=%.4f overlap=%.3f", r.votes, r.mahalanobis2,
-           r.icp.iterations, r.icp.fitness_m, r.icp.overlap);
-  if (r.icp_mahalanobis2 > 0.0) append(" icp_mahalanobis2=%.2f", r.icp_mahalanobis2);
+    AppendFormat(&text, " votes=%d mahalanobis2=%.2f icp_iterations=%d fitness_m=%.4f overlap=%.3f", r.votes,
+                 r.mahalanobis2, r.icp.iterations, r.icp.fitness_m, r.icp.overlap);
+  if (r.icp_mahalanobis2 > 0.0) AppendFormat(&text, " icp_mahalanobis2=%.2f", r.icp_mahalanobis2);
   return text;
 }
 

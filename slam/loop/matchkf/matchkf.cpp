@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
+
+#include "slam/common/append_format.h"
 
 namespace regolith::slam {
 namespace {
@@ -16,18 +17,12 @@ int StepOf(const std::string& reason) {
   return static_cast<int>(std::find(order.begin(), order.end(), reason) - order.begin());
 }
 
-MatchResult Rejected(const std::string& reason) {
+MatchResult Rejected(const std::string& reason, const std::string& details = "") {
   MatchResult r;
   r.modality = "kf";
   r.reason = reason;
+  r.details = details;
   return r;
-}
-
-template <typename... Values>
-void Append(std::string* text, const char* format, Values... values) {
-  char piece[160];
-  std::snprintf(piece, sizeof piece, format, values...);  // truncates, never overflows
-  *text += piece;
 }
 
 constexpr double kDegPerRad = 180.0 / M_PI;
@@ -91,25 +86,18 @@ MatchResult KfMatcher::VerifyPair(const Submap& query, const Submap& match, cons
       k0, *cache_->Get(k0.id), k1, *cache_->Get(k1.id), config_.max_hamming, config_.nn_ratio);
   const KeyframePoseResult pose = EstimateKeyframePose(pairs, k1.K, config_);
   std::string details;
-  Append(&details, " pair=%d/%d score=%.4f matches=%d inliers=%d coherent=%d", k1.id, k0.id, pair.score,
-         pose.matches, pose.inliers, pose.coherent);
-  if (!pose.accepted) {
-    MatchResult r = Rejected(pose.reason);
-    r.details = details;
-    return r;
-  }
+  AppendFormat(&details, " pair=%d/%d score=%.4f matches=%d inliers=%d coherent=%d", k1.id, k0.id, pair.score,
+               pose.matches, pose.inliers, pose.coherent);
+  if (!pose.accepted) return Rejected(pose.reason, details);
   // Step 7: T_s1_s0 = T_s1_k1 · T_k1_k0 · T_s0_k0⁻¹, covariance to first order.
   const UncertainPose s1_k1{k1.T_submap_kf, k1.cov_submap_kf};
   const UncertainPose k1_k0{pose.T_k1_k0, pose.cov};
   const UncertainPose s0_k0{k0.T_submap_kf, k0.cov_submap_kf};
   const UncertainPose s1_s0 = Compose(Compose(s1_k1, k1_k0), Inverse(s0_k0));
   const Eigen::Vector2d roll_pitch = RollPitch(s1_s0.T.linear());
-  Append(&details, " roll_deg=%.2f pitch_deg=%.2f", roll_pitch.x() * kDegPerRad, roll_pitch.y() * kDegPerRad);
-  if (std::abs(roll_pitch.x()) > config_.max_roll_pitch_rad || std::abs(roll_pitch.y()) > config_.max_roll_pitch_rad) {
-    MatchResult r = Rejected("roll_pitch");
-    r.details = details;
-    return r;
-  }
+  AppendFormat(&details, " roll_deg=%.2f pitch_deg=%.2f", roll_pitch.x() * kDegPerRad, roll_pitch.y() * kDegPerRad);
+  if (std::abs(roll_pitch.x()) > config_.max_roll_pitch_rad || std::abs(roll_pitch.y()) > config_.max_roll_pitch_rad)
+    return Rejected("roll_pitch", details);
   MatchResult r;
   r.details = details;
   r.accepted = true;
@@ -126,15 +114,11 @@ MatchResult KfMatcher::VerifyPair(const Submap& query, const Submap& match, cons
 MatchResult KfMatcher::Match(const Submap& query, const Submap& match, const UncertainPose& prior) {
   (void)prior;
   std::string summary;
-  Append(&summary, "keyframes=%zu/%zu", query.keyframes.size(), match.keyframes.size());
-  if (query.keyframes.empty() || match.keyframes.empty()) {
-    MatchResult r = Rejected("no_keyframes");
-    r.details = summary;
-    return r;
-  }
+  AppendFormat(&summary, "keyframes=%zu/%zu", query.keyframes.size(), match.keyframes.size());
+  if (query.keyframes.empty() || match.keyframes.empty()) return Rejected("no_keyframes", summary);
   std::string reason;
   const std::vector<PairScore> pairs = SelectPairs(query, match, &reason);
-  Append(&summary, " selected=%zu", pairs.size());
+  AppendFormat(&summary, " selected=%zu", pairs.size());
   MatchResult furthest = Rejected(reason);
   int verified = 0;
   for (const PairScore& pair : pairs) {
@@ -143,7 +127,7 @@ MatchResult KfMatcher::Match(const Submap& query, const Submap& match, const Unc
     if (r.accepted || StepOf(r.reason) > StepOf(furthest.reason)) furthest = r;
     if (r.accepted) break;
   }
-  Append(&summary, " verified=%d", verified);
+  AppendFormat(&summary, " verified=%d", verified);
   furthest.details = summary + furthest.details;  // the pair that went furthest (or was accepted)
   return furthest;
 }
