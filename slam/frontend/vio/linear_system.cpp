@@ -130,14 +130,14 @@ void AccumulateStereoFactor(const FactorRef& f, const std::vector<BlockInfo>& in
 }
 
 void AccumulateFactor(const FactorRef& f, const std::vector<BlockInfo>& info, ReducedSystem* sys,
-                      std::map<const double*, LandmarkRows>* lm) {
+                      const std::map<const double*, size_t>& landmark_index, std::vector<LandmarkRows>* lm) {
   Eigen::VectorXd r;
   std::vector<Eigen::MatrixXd> J;
   if (!EvaluateFactor(f, info, &r, &J)) return;
   const size_t nb = f.blocks.size();
   LandmarkRows* deferred = nullptr;  // a landmark factor's state–state terms wait for its elimination
   for (size_t a = 0; a < nb && !deferred; ++a)
-    if (info[a].offset < 0) deferred = &(*lm)[f.blocks[a]];
+    if (info[a].offset < 0) deferred = &(*lm)[landmark_index.at(f.blocks[a])];
   for (size_t a = 0; a < nb; ++a) {
     if (info[a].offset >= 0) {
       const Eigen::VectorXd g_a = J[a].transpose() * r;
@@ -150,7 +150,7 @@ void AccumulateFactor(const FactorRef& f, const std::vector<BlockInfo>& info, Re
       }
       continue;
     }
-    LandmarkRows& rows = (*lm)[f.blocks[a]];
+    LandmarkRows& rows = (*lm)[landmark_index.at(f.blocks[a])];
     rows.H_ll += J[a].transpose() * J[a];
     rows.g_l += J[a].transpose() * r;
     for (size_t b = 0; b < nb; ++b) {
@@ -195,7 +195,7 @@ int ReducedSystem::Offset(const double* data) const {
 }
 
 ReducedSystem LinearizeAndEliminate(const std::vector<FactorRef>& factors, const std::vector<StateBlock>& states,
-                                    const std::set<double*>& landmarks) {
+                                    const std::vector<double*>& landmarks) {
   ReducedSystem sys;
   sys.blocks = states;
   std::map<const double*, int> index;
@@ -212,7 +212,9 @@ ReducedSystem LinearizeAndEliminate(const std::vector<FactorRef>& factors, const
   }
   sys.H = Eigen::MatrixXd::Zero(n, n);
   sys.g = Eigen::VectorXd::Zero(n);
-  std::map<const double*, LandmarkRows> lm;
+  std::map<const double*, size_t> landmark_index;  // lookup only: the elimination follows `landmarks`
+  for (size_t i = 0; i < landmarks.size(); ++i) landmark_index.emplace(landmarks[i], i);
+  std::vector<LandmarkRows> lm(landmarks.size());
   std::vector<BlockInfo> info;
   for (const FactorRef& f : factors) {
     info.assign(f.blocks.size(), BlockInfo{});
@@ -222,14 +224,14 @@ ReducedSystem LinearizeAndEliminate(const std::vector<FactorRef>& factors, const
         info[k].tangent = states[it->second].tangent();
         info[k].plus = states[it->second].manifold ? &plus[it->second] : nullptr;
         info[k].linearization = states[it->second].linearization;
-      } else if (!landmarks.count(f.blocks[k])) {
+      } else if (!landmark_index.count(f.blocks[k])) {
         throw std::logic_error("LinearizeAndEliminate: a factor has a parameter block that is neither state nor landmark");
       }
     }
-    if (IsStereoFactor(f, info)) AccumulateStereoFactor(f, info, &lm[f.blocks[1]]);
-    else AccumulateFactor(f, info, &sys, &lm);
+    if (IsStereoFactor(f, info)) AccumulateStereoFactor(f, info, &lm[landmark_index.at(f.blocks[1])]);
+    else AccumulateFactor(f, info, &sys, landmark_index, &lm);
   }
-  for (auto& [ptr, rows] : lm) {
+  for (const LandmarkRows& rows : lm) {
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(rows.H_ll);
     if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-12 * std::max(1.0, ldlt.vectorD().maxCoeff()))) {
       continue;  // with its factors: an unobserved point says nothing about the states

@@ -12,7 +12,6 @@
 
 #include <Eigen/Core>
 #include <map>
-#include <set>
 #include <vector>
 
 namespace regolith::slam::vio {
@@ -52,8 +51,10 @@ struct ReducedSystem {
 /// every factor is one of `states` or a landmark in `landmarks` (3 doubles each); other blocks
 /// throw std::logic_error. A landmark with a singular H_ll (unobserved) is skipped with all its
 /// factors: their state terms without its Schur complement would fix it in the odometry frame.
+/// Landmarks are eliminated in the order given, never in address order: the sums into H then
+/// come out bit for bit the same whatever the heap did.
 ReducedSystem LinearizeAndEliminate(const std::vector<FactorRef>& factors, const std::vector<StateBlock>& states,
-                                    const std::set<double*>& landmarks);
+                                    const std::vector<double*>& landmarks);
 
 /// Marginalises the first `n_marg` tangent dimensions of (H, g): the Schur complement onto the rest.
 void MarginalizeLeading(int n_marg, const Eigen::MatrixXd& H, const Eigen::VectorXd& g, Eigen::MatrixXd* H_kept,

@@ -6,7 +6,10 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <map>
 #include <set>
+#include <utility>
+#include <vector>
 
 namespace regolith::slam::vio {
 namespace {
@@ -25,6 +28,32 @@ bool Touches(const MarginalizationPrior& prior, const WindowState& s) {
     if (b.data == s.pose || b.data == s.speed_bias) return true;
   return false;
 }
+
+// Copies of parameter blocks, contiguous in the order they were added (see Optimize).
+class SolveBuffer {
+ public:
+  void Add(double* block, int size) {
+    if (offset_.emplace(block, values_.size()).second) {
+      blocks_.push_back({block, size});
+      values_.resize(values_.size() + static_cast<size_t>(size));
+    }
+  }
+  void CopyIn() {
+    for (const auto& [block, size] : blocks_) std::copy(block, block + size, At(block));
+  }
+  void CopyOut() const {
+    for (const auto& [block, size] : blocks_) {
+      const double* copy = values_.data() + offset_.at(block);
+      std::copy(copy, copy + size, block);
+    }
+  }
+  double* At(double* block) { return values_.data() + offset_.at(block); }
+
+ private:
+  std::vector<std::pair<double*, int>> blocks_;
+  std::map<const double*, size_t> offset_;  // lookup only
+  std::vector<double> values_;
+};
 
 }  // namespace
 
@@ -137,20 +166,33 @@ std::vector<FactorRef> VioWindow::Factors(bool only_touching_oldest) const {
   return factors;
 }
 
+// Ceres orders the blocks of an elimination group by their address, and the order is the order
+// of the sums in its Schur complement. Heap addresses differ from run to run whenever other
+// threads allocate (rendering, SGM), so Ceres solves on a copy of the window in one buffer, in
+// window order (states by time, then landmarks by track id): the same bits every run.
 void VioWindow::Optimize() {
+  const std::vector<StateBlock> states = StateBlocks();
+  const std::vector<FactorRef> factors = Factors(false);
+  SolveBuffer buffer;
+  for (const StateBlock& b : states) buffer.Add(b.data, b.ambient);
+  for (const FactorRef& f : factors)
+    if (f.blocks.size() == 2 && f.loss) buffer.Add(f.blocks[1], 3);
+  buffer.CopyIn();
   ceres::Problem::Options popt;
   popt.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   popt.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   popt.manifold_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(popt);
   auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
-  for (const auto& b : StateBlocks()) {
-    problem.AddParameterBlock(b.data, b.ambient, const_cast<ceres::Manifold*>(b.manifold));
-    ordering->AddElementToGroup(b.data, 1);
+  for (const StateBlock& b : states) {
+    problem.AddParameterBlock(buffer.At(b.data), b.ambient, const_cast<ceres::Manifold*>(b.manifold));
+    ordering->AddElementToGroup(buffer.At(b.data), 1);
   }
-  for (const FactorRef& f : Factors(false)) {
-    problem.AddResidualBlock(const_cast<ceres::CostFunction*>(f.cost), const_cast<ceres::LossFunction*>(f.loss), f.blocks);
-    if (f.blocks.size() == 2 && f.loss) ordering->AddElementToGroup(f.blocks[1], 0);
+  for (const FactorRef& f : factors) {
+    std::vector<double*> blocks;
+    for (double* b : f.blocks) blocks.push_back(buffer.At(b));
+    problem.AddResidualBlock(const_cast<ceres::CostFunction*>(f.cost), const_cast<ceres::LossFunction*>(f.loss), blocks);
+    if (blocks.size() == 2 && f.loss) ordering->AddElementToGroup(blocks[1], 0);
   }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_SCHUR;
@@ -160,6 +202,7 @@ void VioWindow::Optimize() {
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
+  buffer.CopyOut();
   for (auto& s : states_) {  // keep the quaternions unit length
     Eigen::Map<Eigen::Quaterniond> q(s->pose + 3);
     q.normalize();
@@ -187,9 +230,9 @@ void VioWindow::RemoveOutliers() {
 WindowCovariance VioWindow::Covariance() const {
   WindowCovariance out;
   if (states_.empty()) return out;
-  std::set<double*> lms;
+  std::vector<double*> lms;  // in track-id order
   for (const auto& [id, lm] : landmarks_)
-    if (lm.obs.size() >= 2) lms.insert(const_cast<double*>(lm.xyz));
+    if (lm.obs.size() >= 2) lms.push_back(const_cast<double*>(lm.xyz));
   const ReducedSystem sys = LinearizeAndEliminate(Factors(false), StateBlocks(true), lms);
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(sys.H);
   if (ldlt.info() != Eigen::Success) return out;
@@ -213,7 +256,7 @@ void VioWindow::MarginalizeOldest() {
   const std::vector<FactorRef> factors = Factors(true);
   // The oldest state first, then every other state block the factors touch, in window order.
   std::set<const double*> touched;
-  std::set<double*> lms;
+  std::vector<double*> lms;  // in track-id order
   for (const FactorRef& f : factors)
     for (double* b : f.blocks) touched.insert(b);
   for (auto& s : states_)  // every state of the new prior is linearised at its first estimate from now on
@@ -222,7 +265,7 @@ void VioWindow::MarginalizeOldest() {
   for (const StateBlock& b : StateBlocks(true))
     if (touched.count(b.data)) blocks.push_back(b);
   for (const auto& [id, lm] : landmarks_)
-    if (touched.count(lm.xyz)) lms.insert(const_cast<double*>(lm.xyz));
+    if (touched.count(lm.xyz)) lms.push_back(const_cast<double*>(lm.xyz));
   const ReducedSystem sys = LinearizeAndEliminate(factors, blocks, lms);
   const int n_marg = kPoseTangent + kSpeedBiasSize;  // the oldest pose and speed-bias lead the order
   Eigen::MatrixXd H;

@@ -5,6 +5,7 @@
 // landmark that cannot be eliminated takes its factors with it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <ceres/autodiff_cost_function.h>
 #include <memory>
@@ -168,8 +169,8 @@ TEST(VioFirstEstimates, PriorAndLaterFactorsKeepTheGaugeUnobservableOnlyWithFirs
   const std::vector<StateBlock> all = {{w.poses[0].data(), kPoseSize, &manifold},
                                        {w.poses[1].data(), kPoseSize, &manifold},
                                        {w.poses[2].data(), kPoseSize, &manifold}};
-  std::set<double*> lm_A;
-  for (auto& P : w.A) lm_A.insert(P.data());
+  std::vector<double*> lm_A;
+  for (auto& P : w.A) lm_A.push_back(P.data());
   const ReducedSystem sys = LinearizeAndEliminate(touching, all, lm_A);
   Eigen::MatrixXd H_kept;
   Eigen::VectorXd g_kept;
@@ -184,8 +185,8 @@ TEST(VioFirstEstimates, PriorAndLaterFactorsKeepTheGaugeUnobservableOnlyWithFirs
   std::vector<FactorRef> window = {{&prior, nullptr, prior.BlockPointers()}};
   w.Observe(1, w.B, &window);
   w.Observe(2, w.B, &window);
-  std::set<double*> lm_B;
-  for (auto& P : w.B) lm_B.insert(P.data());
+  std::vector<double*> lm_B;
+  for (auto& P : w.B) lm_B.push_back(P.data());
 
   const std::vector<StateBlock> with_first = {{w.poses[1].data(), kPoseSize, &manifold, first[0].data()},
                                               {w.poses[2].data(), kPoseSize, &manifold, first[1].data()}};
@@ -219,8 +220,8 @@ TEST(VioLinearization, ALandmarkThatCannotBeEliminatedAddsNoInformation) {
   std::vector<FactorRef> factors;
   w.Observe(1, w.B, &factors);
   w.Observe(2, w.B, &factors);
-  std::set<double*> landmarks;
-  for (auto& P : w.B) landmarks.insert(P.data());
+  std::vector<double*> landmarks;
+  for (auto& P : w.B) landmarks.push_back(P.data());
   const std::vector<StateBlock> states = {{w.poses[1].data(), kPoseSize, &manifold}, {w.poses[2].data(), kPoseSize, &manifold}};
   const ReducedSystem without = LinearizeAndEliminate(factors, states, landmarks);
 
@@ -229,10 +230,47 @@ TEST(VioLinearization, ALandmarkThatCannotBeEliminatedAddsNoInformation) {
   StereoObservation mono{w.cam.fx * P.x() / P.z() + w.cam.cx + 0.7, w.cam.fy * P.y() / P.z() + w.cam.cy - 0.4, 0.0, false};
   std::unique_ptr<ceres::CostFunction> cost(StereoReprojectionResidual::Create(w.cam, mono, 0.5));
   factors.push_back({cost.get(), &w.huber, {w.poses[1].data(), far.data()}});
-  landmarks.insert(far.data());
+  landmarks.push_back(far.data());
   const ReducedSystem with = LinearizeAndEliminate(factors, states, landmarks);
   EXPECT_LT((with.H - without.H).norm(), 1e-12 * without.H.norm()) << (with.H - without.H).norm();
   EXPECT_LT((with.g - without.g).norm(), 1e-12 * without.g.norm());
+}
+
+TEST(VioLinearization, LandmarksAreEliminatedInTheGivenOrderNotInAddressOrder) {
+  // The same window twice: once with the landmarks stored in their order, once stored back to
+  // front. Given in the same order, they must give H and g bit for bit: the sums of the Schur
+  // complements may not follow the heap (addresses differ from run to run when other threads
+  // allocate, and in address order the VIO's results did too).
+  StereoWindow w;
+  const PoseManifold manifold;
+  std::vector<Eigen::Vector3d> points = w.A;
+  points.insert(points.end(), w.B.begin(), w.B.end());
+  std::vector<FactorRef> forward;
+  for (int k = 0; k < 3; ++k) w.Observe(k, points, &forward);
+  std::vector<Eigen::Vector3d> stored_backwards(points.rbegin(), points.rend());
+  const size_t n = points.size();
+  std::vector<double*> in_order, in_order_backwards;
+  for (size_t i = 0; i < n; ++i) {
+    in_order.push_back(points[i].data());
+    in_order_backwards.push_back(stored_backwards[n - 1 - i].data());
+  }
+  std::vector<FactorRef> backwards = forward;
+  for (FactorRef& f : backwards) {
+    const size_t i = static_cast<size_t>(std::find(in_order.begin(), in_order.end(), f.blocks[1]) - in_order.begin());
+    ASSERT_LT(i, n);
+    f.blocks[1] = in_order_backwards[i];
+  }
+  std::vector<StateBlock> states;
+  for (auto& pose : w.poses) states.push_back({pose.data(), kPoseSize, &manifold});
+  const ReducedSystem a = LinearizeAndEliminate(forward, states, in_order);
+  const ReducedSystem b = LinearizeAndEliminate(backwards, states, in_order_backwards);
+  EXPECT_TRUE(a.H == b.H) << "largest difference " << (a.H - b.H).cwiseAbs().maxCoeff();
+  EXPECT_TRUE(a.g == b.g) << "largest difference " << (a.g - b.g).cwiseAbs().maxCoeff();
+  // Eliminated back to front instead, the sums differ in their last bits: the check above sees order.
+  const std::vector<double*> reversed(in_order.rbegin(), in_order.rend());
+  const ReducedSystem c = LinearizeAndEliminate(forward, states, reversed);
+  EXPECT_FALSE(a.H == c.H);
+  EXPECT_LT((a.H - c.H).norm(), 1e-12 * a.H.norm());
 }
 
 }  // namespace

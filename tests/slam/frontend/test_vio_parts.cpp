@@ -212,10 +212,10 @@ TEST(VioMarginalization, StereoFactorPathEqualsTheGeneralPathWithTheLossApplied)
     }
   }
   const std::vector<StateBlock> states = {{poses[0].data(), kPoseSize, &manifold}, {poses[1].data(), kPoseSize, &manifold}};
-  std::set<double*> landmarks;
+  std::vector<double*> landmarks;
   std::vector<StateBlock> joint = states;
   for (auto& P : points) {
-    landmarks.insert(P.data());
+    landmarks.push_back(P.data());
     joint.push_back({P.data(), 3, nullptr});
   }
   const ReducedSystem fast = LinearizeAndEliminate(factors, states, landmarks);
