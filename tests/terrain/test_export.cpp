@@ -137,7 +137,7 @@ TEST(Export, UnwritablePathIsNamed) {
   const Mesh m;
   for (const auto& write : std::vector<std::function<void()>>{
            [&] { WritePly(m, bad + ".ply"); },
-           [&] { WriteExr(FloatImage{1, 1, {0.0f}}, bad + ".exr"); },
+           [&] { WriteExr(FloatImage{1, 1, {0.0f}, {}}, bad + ".exr"); },
            [&] { WriteRocksCsv({}, bad + ".csv"); }}) {
     try {
       write();

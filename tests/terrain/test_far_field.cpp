@@ -113,7 +113,9 @@ TEST(FarField, HillsGrowInAwayFromTheTileAndTheSurfaceDropsWithCurvature) {
   int far = 0;
   for (const Eigen::Vector3f& p : ring.vertices) {
     const double d = BeyondTile(p);
-    if (d < 0.5) EXPECT_LT(std::abs(p.z()), 0.05) << "at " << p.transpose() << ": the hills must fade to the tile";
+    if (d < 0.5) {
+      EXPECT_LT(std::abs(p.z()), 0.05) << "at " << p.transpose() << ": the hills must fade to the tile";
+    }
     if (d < 400.0) continue;  // nearer loops lie within a hill wavelength of each other
     sum += p.z();
     sum2 += p.z() * p.z();

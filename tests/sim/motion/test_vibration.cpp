@@ -104,8 +104,9 @@ TEST(Vibration, HasTheConfiguredRmsAndBandAndScalesWithSpeed) {
       EXPECT_NEAR(rms, rms_expected, 0.1 * rms_expected) << "speed " << speed;
       EXPECT_GT(fraction, 0.95) << "power inside the band, speed " << speed;
       if (speed == vc.reference_speed_mps && signal == &ch.roll) centroid_ref = centroid;
-      if (speed != vc.reference_speed_mps && signal == &ch.roll)
+      if (speed != vc.reference_speed_mps && signal == &ch.roll) {
         EXPECT_NEAR(centroid / centroid_ref, 2.0, 0.1) << "twice the speed, twice the frequencies";
+      }
     }
   }
 }

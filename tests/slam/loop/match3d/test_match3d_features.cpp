@@ -39,7 +39,9 @@ TEST(Match3dFeatures, CurvatureKeypointsAboveThresholdMostCurvedFirst) {
   ASSERT_GT(idx.size(), 20u);
   for (size_t k = 0; k < idx.size(); ++k) {
     EXPECT_GT((*f->normals)[idx[k]].curvature, config.features.min_curvature);
-    if (k > 0) EXPECT_LE((*f->normals)[idx[k]].curvature, (*f->normals)[idx[k - 1]].curvature);
+    if (k > 0) {
+      EXPECT_LE((*f->normals)[idx[k]].curvature, (*f->normals)[idx[k - 1]].curvature);
+    }
   }
   config.features.max_keypoints = 7;
   EXPECT_EQ(CurvatureKeypoints(*f->cloud, *f->normals, config.features).size(), 7u);

@@ -69,7 +69,7 @@ TEST(Match3dGuided, PointCovarianceMatchesTheScatterOfPerturbedPoses) {
   const Eigen::LLT<Matrix6d> llt(prior.cov);
   std::mt19937 rng(3);
   std::normal_distribution<double> normal;
-  for (const Eigen::Vector3d p : {Eigen::Vector3d(2.0, -1.0, 0.5), Eigen::Vector3d(-3.0, 2.0, 0.2)}) {
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(2.0, -1.0, 0.5), Eigen::Vector3d(-3.0, 2.0, 0.2)}) {
     const Eigen::Vector3d mean = prior.T * p;
     Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
     constexpr int kSamples = 20000;
