@@ -16,6 +16,7 @@
 #include "sim/motion/trajectory.h"
 #include "sim/render/renderer.h"
 #include "slam/common/se3.h"
+#include "slam/frontend/vio/feature_tracker.h"
 #include "slam/frontend/vio/vio_odometry.h"
 #include "terrain/terrain.h"
 
@@ -136,8 +137,9 @@ Accuracy Score(const Drive& d, double segment_m) {
   return a;
 }
 
-// Measured 2026-12-17 (seed 5): RPE over 5 m 0.34 % mean / 0.52 % worst, worst tilt 0.41°,
-// gyro bias error 0.38 mrad/s, no tracking loss, mean NEES 25. Before the tracker's
+// Measured 2026-12-24 (seed 5): RPE over 5 m 0.28 % mean / 0.58 % worst, worst tilt 0.40°,
+// gyro bias error 0.18 mrad/s, no tracking loss, mean NEES 14; before corners had one quality
+// threshold for the whole image (the same day): 0.33 % / 0.53 %, 0.47°, 0.38 mrad/s, NEES 28. Before the tracker's
 // photometric normalisation (240880d): 1.57 % / 2.23 %, 0.52°, and one loss in the sharp turn at 15.4 s,
 // whose 10°/1 m covariance then hid the overconfidence (NEES 6.3). The bounds leave the margin
 // of a CI test (the numbers move by ~0.3 % between builds: floating-point order changes which
@@ -157,11 +159,12 @@ TEST(ScenarioVio, QuickLabLoopDriftsLittleAndEstimatesTheGyroBias) {
   EXPECT_LT(a.rpe_max, 0.02) << "worst translation drift over 5 m segments";
   EXPECT_LT(a.tilt_max_deg, 1.0) << "roll/pitch error";
   // The reported covariance: issue 11 asks for a mean NEES within a factor 2 of 6, and this
-  // build MISSES it (25: the yaw error outgrows its σ, 2.1° against 0.22° after 20 m of quick
-  // lab, see the README). The upper bound is a regression guard at twice the measurement: a
-  // landmark kept without its Schur complement (fixed in 41992ff) gave 286 on quick lab_long.
+  // build misses it narrowly (14: the position σ does not follow the drift, see the README).
+  // The upper bound is a regression guard at 1.8 times the measurement: noise corners on the
+  // lab wall gave 28, a landmark kept without its Schur complement (fixed in 41992ff) 286 on
+  // quick lab_long.
   EXPECT_GT(a.nees_mean, 3.0) << "reported covariance too large";
-  EXPECT_LT(a.nees_mean, 50.0) << "reported covariance much too small (over-confident)";
+  EXPECT_LT(a.nees_mean, 25.0) << "reported covariance much too small (over-confident)";
   // The bias started at (3, −2, 4) mrad/s; the stationary start alone gives it to ~0.3 mrad/s.
   EXPECT_LT((d.gyro_bias_est - d.gyro_bias_true).norm(), 1e-3)
       << "estimated " << d.gyro_bias_est.transpose() << " true " << d.gyro_bias_true.transpose();
@@ -196,6 +199,91 @@ TEST(ScenarioVio, BlackFrameDroppedFrameAndImuGapAreReportedAndRecoveredFrom) {
   const Accuracy a = Score(d, 5.0);
   EXPECT_LT(a.rpe_mean, 0.05) << "drift with the three events";
   EXPECT_LT(a.tilt_max_deg, 2.0);
+}
+
+}  // namespace
+}  // namespace regolith::scenarios
+
+namespace regolith::scenarios {
+namespace {
+
+struct TurnTrackError {
+  double mean_along_flow_px = 0;  ///< mean signed error along the true flow (< 0: short of it)
+  double mean_abs_px = 0;
+  int tracks = 0;
+};
+
+// Tracks the left images of the quick lab's first 90° turn (frames 64–75, 45°/s at 5 Hz,
+// ~34 px a frame), started as the VIO starts them: at the exact rotation's infinite
+// homography. Each track is scored against the exact image motion of its point, from the
+// rendered z-depth and the exact camera poses (points at depth edges are left out).
+TurnTrackError TrackErrorInTheFirstTurn() {
+  const Scenario s = ParseScenarioText(kLoop, "vio_lab_loop.yaml");
+  const terrain::Terrain terrain = terrain::Generate(s.terrain);
+  const sim::Trajectory trajectory(ScenarioPath(s), terrain.height);
+  const sim::StereoRenderer renderer(terrain, s.rig, s.render);
+  FrameSource source(s, trajectory, renderer);
+  const slam::io::StereoRectifier rectifier = ToRectifier(s.rig);
+  const Eigen::Matrix3d& K = rectifier.calibration().K;
+  slam::vio::FeatureTracker tracker(slam::FeatureTrackerConfig{});
+  std::map<int64_t, cv::Point2f> previous;
+  cv::Mat previous_depth;
+  Eigen::Isometry3d T_world_previous = Eigen::Isometry3d::Identity();
+  TurnTrackError r;
+  for (int k = 0; k <= 75; ++k) {
+    const int64_t t_ns = FrameTimeNs(s, k);
+    const sim::StereoPair pair = source.Render(k, t_ns);
+    const slam::StereoFrame frame = ToStereoFrame(t_ns, pair, rectifier);
+    const Eigen::Matrix3d H = K * pair.T_world_left.linear().transpose() * T_world_previous.linear() * K.inverse();
+    cv::Matx33d H_cur_prev;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) H_cur_prev(i, j) = H(i, j);
+    const auto& tracks = tracker.Process(frame.left, frame.right, k ? &H_cur_prev : nullptr);
+    for (const auto& t : tracks) {
+      if (k < 64 || t.age == 0 || !previous.count(t.id)) continue;
+      const cv::Point2f p0 = previous[t.id];
+      const int x = cvRound(p0.x), y = cvRound(p0.y);
+      if (x < 1 || y < 1 || x >= previous_depth.cols - 1 || y >= previous_depth.rows - 1) continue;
+      cv::Mat z3 = previous_depth(cv::Rect(x - 1, y - 1, 3, 3));
+      double z_min = 0, z_max = 0;
+      cv::minMaxLoc(z3, &z_min, &z_max);
+      if (z_min <= 0 || z_max > 1.05 * z_min) continue;
+      const double z = previous_depth.at<float>(y, x);
+      const Eigen::Vector3d P = pair.T_world_left.inverse() * T_world_previous *
+                                Eigen::Vector3d((p0.x - K(0, 2)) * z / K(0, 0), (p0.y - K(1, 2)) * z / K(1, 1), z);
+      const cv::Point2f exact(static_cast<float>(K(0, 0) * P.x() / P.z() + K(0, 2)),
+                              static_cast<float>(K(1, 1) * P.y() / P.z() + K(1, 2)));
+      const cv::Point2f flow = exact - p0;
+      if (cv::norm(flow) < 5.0) continue;  // the turn's start and end
+      const double along = (t.left - exact).dot(flow) / cv::norm(flow);
+      r.mean_along_flow_px += along;
+      r.mean_abs_px += std::abs(along);
+      ++r.tracks;
+    }
+    previous.clear();
+    for (const auto& t : tracks) previous[t.id] = t.left;
+    previous_depth = pair.left.depth.clone();
+    T_world_previous = pair.T_world_left;
+  }
+  if (r.tracks) {
+    r.mean_along_flow_px /= r.tracks;
+    r.mean_abs_px /= r.tracks;
+  }
+  return r;
+}
+
+// Measured 2026-12-24: mean error along the flow 0.00 px (|.| 0.28 px) over 835 tracks. With
+// corners taken relative to each grid cell's best (until this test), a third of them lay on
+// the blank lab wall, tracks came out −0.20 px short (−0.41 px beyond 2.5 m), and the VIO's yaw
+// lost 0.2 % of every turn. The rotation-only start is itself ~1.1 px short (the translation's
+// parallax), so a tracker that stops near its guess fails too.
+TEST(ScenarioVio, TracksInAFastTurnAreNotPulledTowardsTheGyroGuess) {
+  const TurnTrackError e = TrackErrorInTheFirstTurn();
+  std::cout << "quick lab turn: " << e.tracks << " tracks, mean error along the flow " << e.mean_along_flow_px
+            << " px, mean |error| " << e.mean_abs_px << " px\n";
+  ASSERT_GT(e.tracks, 400);
+  EXPECT_LT(std::abs(e.mean_along_flow_px), 0.1);
+  EXPECT_LT(e.mean_abs_px, 0.4);
 }
 
 }  // namespace

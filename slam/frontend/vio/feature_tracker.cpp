@@ -10,6 +10,7 @@
 namespace regolith::slam::vio {
 namespace {
 
+constexpr int kCornerBlock = 3;  // Shi–Tomasi neighbourhood [px], goodFeaturesToTrack's default
 const cv::TermCriteria kKltStop(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
 
 std::vector<cv::Mat> Pyramid(const cv::Mat& image, const FeatureTrackerConfig& c) {
@@ -18,8 +19,14 @@ std::vector<cv::Mat> Pyramid(const cv::Mat& image, const FeatureTrackerConfig& c
   return pyramid;
 }
 
-bool Inside(const cv::Point2f& p, const cv::Size& size) {
-  return p.x >= 0 && p.y >= 0 && p.x <= size.width - 1 && p.y <= size.height - 1;
+// Pixels between a KLT window's centre and the image edge when the window, bilinearly sampled,
+// lies wholly inside the image. Closer to the edge OpenCV samples its reflected border, which
+// does not move with the scene and pulls the flow towards zero: in the 45°/s turns of quick lab
+// the tracks came out ~1 % short and the yaw drifted 0.4° per 90° turned.
+float WindowMargin(const FeatureTrackerConfig& c) { return static_cast<float>(c.klt_window_px / 2 + 1); }
+
+bool Inside(const cv::Point2f& p, const cv::Size& size, float margin) {
+  return p.x >= margin && p.y >= margin && p.x <= size.width - 1 - margin && p.y <= size.height - 1 - margin;
 }
 
 // KLT from `from` to `to` with a forward–backward check; ok[i] says which points survived.
@@ -37,7 +44,7 @@ std::vector<uchar> TrackChecked(const std::vector<cv::Mat>& from, const std::vec
   const cv::Size size = from[0].size();
   for (size_t i = 0; i < p0.size(); ++i) {
     const cv::Point2f d = back[i] - p0[i];
-    ok[i] = ok[i] && back_ok[i] && Inside((*p1)[i], size) && d.dot(d) <= c.max_fb_error_px * c.max_fb_error_px;
+    ok[i] = ok[i] && back_ok[i] && Inside((*p1)[i], size, WindowMargin(c)) && d.dot(d) <= c.max_fb_error_px * c.max_fb_error_px;
   }
   return ok;
 }
@@ -165,7 +172,10 @@ void FeatureTracker::RejectWithRansac(const std::vector<cv::Point2f>& previous, 
 void FeatureTracker::Detect(const cv::Mat& left) {
   const int missing = config_.max_features - static_cast<int>(tracks_.size());
   if (missing <= 0) return;
-  cv::Mat mask(left.size(), CV_8UC1, cv::Scalar(255));
+  cv::Mat mask(left.size(), CV_8UC1, cv::Scalar(0));
+  const int margin = static_cast<int>(std::ceil(WindowMargin(config_)));
+  if (left.cols <= 2 * margin || left.rows <= 2 * margin) return;
+  mask(cv::Rect(margin, margin, left.cols - 2 * margin, left.rows - 2 * margin)).setTo(255);
   for (const Track& t : tracks_) cv::circle(mask, t.left, static_cast<int>(config_.min_distance_px), cv::Scalar(0), -1);
   const int cells = config_.grid_cols * config_.grid_rows;
   const int per_cell = std::max(1, (config_.max_features + cells - 1) / cells);
@@ -176,14 +186,25 @@ void FeatureTracker::Detect(const cv::Mat& left) {
     const int cy = std::min(config_.grid_rows - 1, static_cast<int>(t.left.y) / std::max(1, ch));
     ++in_cell[cy * config_.grid_cols + cx];
   }
+  // One quality threshold for the whole image. Relative to each cell's best corner, a cell of
+  // blank wall or sky gave corners of sensor noise, whose KLT followed the start guess.
+  cv::Mat eig;
+  cv::cornerMinEigenVal(left, eig, kCornerBlock);
+  double best = 0.0;
+  cv::minMaxLoc(eig, nullptr, &best);
+  const double threshold = config_.quality_level * best;
   for (int gy = 0; gy < config_.grid_rows; ++gy) {
     for (int gx = 0; gx < config_.grid_cols; ++gx) {
       const int want = per_cell - in_cell[gy * config_.grid_cols + gx];
       if (want <= 0) continue;
       const cv::Rect cell(gx * cw, gy * ch, gx == config_.grid_cols - 1 ? left.cols - gx * cw : cw,
                           gy == config_.grid_rows - 1 ? left.rows - gy * ch : ch);
+      double cell_best = 0.0;
+      cv::minMaxLoc(eig(cell), nullptr, &cell_best, nullptr, nullptr, mask(cell));
+      if (!(cell_best > threshold)) continue;
       std::vector<cv::Point2f> corners;
-      cv::goodFeaturesToTrack(left(cell), corners, want, config_.quality_level, config_.min_distance_px, mask(cell));
+      cv::goodFeaturesToTrack(left(cell), corners, want, threshold / cell_best, config_.min_distance_px, mask(cell),
+                              kCornerBlock);
       for (const auto& c : corners) {
         Track t;
         t.id = next_id_++;

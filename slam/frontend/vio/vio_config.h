@@ -16,7 +16,7 @@ struct FeatureTrackerConfig {
   int grid_cols = 8;               ///< detection buckets across the image
   int grid_rows = 6;               ///< detection buckets down the image
   double min_distance_px = 12.0;   ///< minimum spacing of corners [px]
-  double quality_level = 0.005;    ///< Shi–Tomasi quality relative to the best corner [-]
+  double quality_level = 0.01;     ///< Shi–Tomasi quality relative to the image's best corner [-]
   int klt_window_px = 21;          ///< KLT window side [px]
   int klt_levels = 3;              ///< KLT pyramid levels above the base
   double max_fb_error_px = 1.0;    ///< forward–backward round-trip error bound [px]
@@ -34,7 +34,8 @@ struct FeatureTrackerConfig {
     v.Num("grid_cols", grid_cols, "cells", Bound::Closed(1, 64), "detection buckets across the image");
     v.Num("grid_rows", grid_rows, "cells", Bound::Closed(1, 64), "detection buckets down the image");
     v.Num("min_distance_px", min_distance_px, "px", Bound::Closed(1, 200), "minimum spacing of corners");
-    v.Num("quality_level", quality_level, "-", Bound::OpenClosed(0, 1), "Shi-Tomasi quality relative to the best corner");
+    v.Num("quality_level", quality_level, "-", Bound::OpenClosed(0, 1),
+          "Shi-Tomasi quality relative to the image's best corner (one threshold for every cell)");
     v.Num("klt_window_px", klt_window_px, "px", Bound::Closed(5, 101), "KLT window side");
     v.Num("klt_levels", klt_levels, "levels", Bound::Closed(0, 8), "KLT pyramid levels above the base");
     v.Num("max_fb_error_px", max_fb_error_px, "px", Bound::Positive(), "forward-backward round-trip error bound");

@@ -280,6 +280,50 @@ TEST(VioFeatureTracker, TracksFollowTheExactImageMotionAndStereoGivesTheExactDis
   EXPECT_EQ(tracker.tracked_from_previous(), static_cast<int>(err.size()));
 }
 
+// The top half of the image is blank wall: flat grey plus sensor noise (σ = 1.5 grey levels),
+// as in the lab scenes. Its noise corners are weak against the textured floor's, and must not
+// be tracked: KLT on noise follows its start guess, which biased the lab's yaw (the wall
+// corners had passed a quality threshold relative to each grid cell's best corner).
+TEST(VioFeatureTracker, BlankNoisyRegionsGetNoCorners) {
+  const TrackerCase tc;
+  const StereoFrame f = testing::RenderStereo(tc.plane, Eigen::Isometry3d::Identity(), tc.calib, 1.0, 3);
+  cv::Mat left = f.left.clone(), right = f.right.clone();
+  const int blank_rows = left.rows / 2;
+  cv::Mat noise(blank_rows, left.cols, CV_32F);
+  for (cv::Mat* image : {&left, &right}) {
+    cv::randn(noise, 128.0, 1.5);
+    noise.convertTo((*image)(cv::Rect(0, 0, left.cols, blank_rows)), CV_8U);
+  }
+  FeatureTracker tracker(FeatureTrackerConfig{});
+  const std::vector<Track>& tracks = tracker.Process(left, right);
+  ASSERT_GT(tracks.size(), 50u) << "the textured half must give corners";
+  int on_blank = 0;
+  for (const Track& t : tracks) on_blank += t.left.y < blank_rows - 3 ? 1 : 0;
+  EXPECT_EQ(on_blank, 0) << "corners on the blank half, of " << tracks.size();
+}
+
+// A KLT window that reaches past the image edge samples OpenCV's reflected border, which does
+// not move with the scene: no track may sit closer to the edge than half a window.
+TEST(VioFeatureTracker, TracksKeepTheirKltWindowInsideTheImage) {
+  const TrackerCase tc;
+  Eigen::Isometry3d T1 = Eigen::Isometry3d::Identity();
+  T1.linear() = ExpSO3(Eigen::Vector3d(0.0, 3.0 * M_PI / 180.0, 0.0));  // ~15 px: tracks move to the edge
+  const StereoFrame f0 = testing::RenderStereo(tc.plane, Eigen::Isometry3d::Identity(), tc.calib, 1.0, 3);
+  const StereoFrame f1 = testing::RenderStereo(tc.plane, T1, tc.calib, 1.0, 4);
+  const FeatureTrackerConfig config;
+  FeatureTracker tracker(config);
+  const float margin = static_cast<float>(config.klt_window_px / 2 + 1);
+  for (const StereoFrame* f : {&f0, &f1}) {
+    const std::vector<Track>& tracks = tracker.Process(f->left, f->right);
+    ASSERT_GT(tracks.size(), 100u);
+    for (const Track& t : tracks) {
+      EXPECT_GE(std::min(t.left.x, t.left.y), margin) << "track " << t.id;
+      EXPECT_LE(t.left.x, f->left.cols - 1 - margin) << "track " << t.id;
+      EXPECT_LE(t.left.y, f->left.rows - 1 - margin) << "track " << t.id;
+    }
+  }
+}
+
 TEST(VioFeatureTracker, GyroPredictedStartKeepsTracksThroughAFastTurn) {
   const TrackerCase tc;
   const double angle = 14.0 * M_PI / 180.0;  // one 5 Hz frame at 70°/s: ~70 px at f = 290 px
@@ -343,3 +387,4 @@ TEST(VioPreintegration, RollAtRestMatchesTheAnalyticDeltas) {
 
 }  // namespace
 }  // namespace regolith::slam::vio
+
