@@ -62,10 +62,10 @@ struct ImuConfig {
 
 struct ImuMeasurement {
   int64_t t_ns = 0;
-  Eigen::Vector3d gyro;        ///< ω_b + b_g + n_g [rad/s]
-  Eigen::Vector3d accel;       ///< R_wbᵀ(a_w − g) + b_a + n_a [m/s²]
-  Eigen::Vector3d gyro_bias;   ///< true bias at t [rad/s]
-  Eigen::Vector3d accel_bias;  ///< true bias at t [m/s²]
+  Eigen::Vector3d gyro = Eigen::Vector3d::Zero();        ///< ω_b + b_g + n_g [rad/s]
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();       ///< R_wbᵀ(a_w − g) + b_a + n_a [m/s²]
+  Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();   ///< true bias at t [rad/s]
+  Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();  ///< true bias at t [m/s²]
 };
 
 const Eigen::Vector3d& GravityWorld();  ///< (0, 0, -9.81)

@@ -137,9 +137,10 @@ Accuracy Score(const Drive& d, double segment_m) {
   return a;
 }
 
-// Measured 2026-12-24 (seed 5): RPE over 5 m 0.28 % mean / 0.58 % worst, worst tilt 0.40°,
-// gyro bias error 0.18 mrad/s, no tracking loss, mean NEES 14; before corners had one quality
-// threshold for the whole image (the same day): 0.33 % / 0.53 %, 0.47°, 0.38 mrad/s, NEES 28. Before the tracker's
+// Measured 2026-12-24 (seed 5): RPE over 5 m 0.29 % mean / 0.55 % worst, worst tilt 0.29°,
+// gyro bias error 0.25 mrad/s, no tracking loss, mean NEES 9.1. The same day, before the
+// random-walk pixel σ: 0.28 % / 0.58 %, 0.40°, 0.18 mrad/s, NEES 14; before corners had one
+// quality threshold for the whole image: 0.33 % / 0.53 %, 0.47°, 0.38 mrad/s, NEES 28. Before the tracker's
 // photometric normalisation (240880d): 1.57 % / 2.23 %, 0.52°, and one loss in the sharp turn at 15.4 s,
 // whose 10°/1 m covariance then hid the overconfidence (NEES 6.3). The bounds leave the margin
 // of a CI test (the numbers move by ~0.3 % between builds: floating-point order changes which
@@ -158,13 +159,12 @@ TEST(ScenarioVio, QuickLabLoopDriftsLittleAndEstimatesTheGyroBias) {
   EXPECT_LT(a.rpe_mean, 0.01) << "mean translation drift over 5 m segments";
   EXPECT_LT(a.rpe_max, 0.02) << "worst translation drift over 5 m segments";
   EXPECT_LT(a.tilt_max_deg, 1.0) << "roll/pitch error";
-  // The reported covariance: issue 11 asks for a mean NEES within a factor 2 of 6, and this
-  // build misses it narrowly (14: the position σ does not follow the drift, see the README).
-  // The upper bound is a regression guard at 1.8 times the measurement: noise corners on the
-  // lab wall gave 28, a landmark kept without its Schur complement (fixed in 41992ff) 286 on
-  // quick lab_long.
+  // The reported covariance: issue 11 asks for a mean NEES within a factor 2 of 6 (3–12), which
+  // this build meets (9.1). Without the random-walk pixel σ it was 14, with noise corners on
+  // the lab wall 28, and with a landmark kept without its Schur complement (fixed in 41992ff)
+  // 286 on quick lab_long.
   EXPECT_GT(a.nees_mean, 3.0) << "reported covariance too large";
-  EXPECT_LT(a.nees_mean, 25.0) << "reported covariance much too small (over-confident)";
+  EXPECT_LT(a.nees_mean, 12.0) << "reported covariance too small (over-confident)";
   // The bias started at (3, −2, 4) mrad/s; the stationary start alone gives it to ~0.3 mrad/s.
   EXPECT_LT((d.gyro_bias_est - d.gyro_bias_true).norm(), 1e-3)
       << "estimated " << d.gyro_bias_est.transpose() << " true " << d.gyro_bias_true.transpose();
@@ -284,6 +284,80 @@ TEST(ScenarioVio, TracksInAFastTurnAreNotPulledTowardsTheGyroGuess) {
   ASSERT_GT(e.tracks, 400);
   EXPECT_LT(std::abs(e.mean_along_flow_px), 0.1);
   EXPECT_LT(e.mean_abs_px, 0.4);
+}
+
+}  // namespace
+}  // namespace regolith::scenarios
+
+namespace regolith::scenarios {
+namespace {
+
+// |error| per axis of every track position against the exact projection of the point where the
+// track was born (rendered z-depth, exact poses), by track age, over the quick lab loop.
+std::vector<std::vector<double>> TrackErrorByAge(int max_age) {
+  const Scenario s = ParseScenarioText(kLoop, "vio_lab_loop.yaml");
+  const terrain::Terrain terrain = terrain::Generate(s.terrain);
+  const sim::Trajectory trajectory(ScenarioPath(s), terrain.height);
+  const sim::StereoRenderer renderer(terrain, s.rig, s.render);
+  FrameSource source(s, trajectory, renderer);
+  const slam::io::StereoRectifier rectifier = ToRectifier(s.rig);
+  const Eigen::Matrix3d& K = rectifier.calibration().K;
+  slam::vio::FeatureTracker tracker(slam::FeatureTrackerConfig{});
+  std::map<int64_t, Eigen::Vector3d> p_world_birth;
+  Eigen::Isometry3d T_world_previous = Eigen::Isometry3d::Identity();
+  std::vector<std::vector<double>> errors(max_age + 1);
+  const int frames = FrameCount(s, trajectory.duration_s(), 0);
+  for (int k = 0; k < frames; ++k) {
+    const int64_t t_ns = FrameTimeNs(s, k);
+    const sim::StereoPair pair = source.Render(k, t_ns);
+    const slam::StereoFrame frame = ToStereoFrame(t_ns, pair, rectifier);
+    const Eigen::Matrix3d H = K * pair.T_world_left.linear().transpose() * T_world_previous.linear() * K.inverse();
+    cv::Matx33d H_cur_prev;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) H_cur_prev(i, j) = H(i, j);
+    for (const auto& t : tracker.Process(frame.left, frame.right, k ? &H_cur_prev : nullptr)) {
+      if (t.age == 0) {
+        const int x = cvRound(t.left.x), y = cvRound(t.left.y);
+        double z_min = 0, z_max = 0;
+        cv::minMaxLoc(pair.left.depth(cv::Rect(x - 1, y - 1, 3, 3)), &z_min, &z_max);
+        if (z_min <= 0 || z_max > 1.05 * z_min) continue;  // depth edge
+        const double z = pair.left.depth.at<float>(y, x);
+        p_world_birth[t.id] = pair.T_world_left * Eigen::Vector3d((t.left.x - K(0, 2)) * z / K(0, 0),
+                                                                  (t.left.y - K(1, 2)) * z / K(1, 1), z);
+        continue;
+      }
+      if (!p_world_birth.count(t.id) || t.age > max_age) continue;
+      const Eigen::Vector3d P = pair.T_world_left.inverse() * p_world_birth[t.id];
+      errors[t.age].push_back(std::abs(t.left.x - (K(0, 0) * P.x() / P.z() + K(0, 2))));
+      errors[t.age].push_back(std::abs(t.left.y - (K(1, 1) * P.y() / P.z() + K(1, 2))));
+    }
+    T_world_previous = pair.T_world_left;
+  }
+  return errors;
+}
+
+// The VIO's observation model (VioConfig::pixel_sigma_growth_px) takes a track's error as a
+// random walk. Measured 2026-12-24 (68th percentile of |error| per axis, ≈ 1σ): 0.24 px after
+// 1 frame, 0.51 after 4, 0.71 after 7, 0.91 after 10; σ² grows by 0.10 px² a frame, a growth of
+// 0.32 px/√frame; the default is 0.3. With σ fixed at 0.5 px (the model before), the quick
+// scenes' NEES was 15–36 instead of 5–13.
+TEST(ScenarioVio, KltTrackErrorGrowsAsTheObservationModelsRandomWalk) {
+  const std::vector<std::vector<double>> errors = TrackErrorByAge(10);
+  const auto sigma = [&](int age) {
+    std::vector<double> e = errors[age];
+    std::sort(e.begin(), e.end());
+    return e[static_cast<size_t>(0.68 * (e.size() - 1))];
+  };
+  for (int age : {1, 4, 7, 10}) {
+    ASSERT_GT(errors[age].size(), 500u) << "age " << age;
+    std::cout << "track age " << age << ": sigma " << sigma(age) << " px\n";
+  }
+  const double growth2 = (sigma(10) * sigma(10) - sigma(1) * sigma(1)) / 9.0;
+  const double model = slam::VioConfig{}.pixel_sigma_growth_px;
+  std::cout << "growth " << std::sqrt(growth2) << " px/sqrt(frame), model " << model << "\n";
+  EXPECT_GT(std::sqrt(growth2), 0.7 * model) << "tracks drift less than the model says";
+  EXPECT_LT(std::sqrt(growth2), 1.4 * model) << "tracks drift more than the model says";
+  EXPECT_LT(sigma(1), slam::VioConfig{}.pixel_sigma_px) << "one frame's error";
 }
 
 }  // namespace

@@ -72,7 +72,10 @@ struct VioConfig {
   ImuNoiseConfig imu;
   int window_size = 8;                ///< states in the sliding window [frames]
   int max_iterations = 6;             ///< Ceres iterations per frame
-  double pixel_sigma_px = 0.5;        ///< 1σ of a corner's image position [px]
+  double pixel_sigma_px = 0.5;        ///< 1σ of a corner's image position where it was detected [px]
+  /// KLT chained frame to frame drifts as a random walk: a track's position σ after `age` frames
+  /// is √(pixel_sigma_px² + age·pixel_sigma_growth_px²) [px per √frame].
+  double pixel_sigma_growth_px = 0.3;
   double huber_sigma = 3.0;           ///< robust loss: Huber threshold on the whitened reprojection error [σ]
   int min_tracks = 8;                 ///< fewer tracks from the previous frame: tracking lost [features]
   double max_depth_m = 25.0;          ///< landmarks farther than this are not triangulated [m]
@@ -90,7 +93,9 @@ struct VioConfig {
     v.Sub("imu", imu);
     v.Num("window_size", window_size, "frames", Bound::Closed(2, 50), "states in the sliding window");
     v.Num("max_iterations", max_iterations, "iterations", Bound::Closed(1, 100), "Ceres iterations per frame");
-    v.Num("pixel_sigma_px", pixel_sigma_px, "px", Bound::Positive(), "1 sigma of a corner's image position");
+    v.Num("pixel_sigma_px", pixel_sigma_px, "px", Bound::Positive(), "1 sigma of a corner's image position where it was detected");
+    v.Num("pixel_sigma_growth_px", pixel_sigma_growth_px, "px/sqrt(frame)", Bound::NonNegative(),
+          "random-walk growth of a track's sigma: sqrt(pixel_sigma_px^2 + age * growth^2) after age frames");
     v.Num("huber_sigma", huber_sigma, "sigma", Bound::Positive(), "robust loss: Huber threshold on the whitened reprojection error");
     v.Num("min_tracks", min_tracks, "features", Bound::Closed(4, 5000), "fewer stereo-depth tracks: tracking lost");
     v.Num("max_depth_m", max_depth_m, "m", Bound::Positive(), "landmarks farther than this are not triangulated");

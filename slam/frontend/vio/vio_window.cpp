@@ -1,5 +1,7 @@
 #include "slam/frontend/vio/vio_window.h"
 
+#include <cmath>
+
 #include <ceres/ordered_groups.h>
 #include <ceres/problem.h>
 #include <ceres/solver.h>
@@ -142,7 +144,9 @@ void VioWindow::AddObservations(const std::vector<Track>& tracks) {
     }
     Observation& obs = it->second.obs[s.t_ns];
     obs.obs = o;
-    obs.cost.reset(StereoReprojectionResidual::Create(camera_, o, config_.pixel_sigma_px));
+    const double sigma_px = std::sqrt(config_.pixel_sigma_px * config_.pixel_sigma_px +
+                                      t.age * config_.pixel_sigma_growth_px * config_.pixel_sigma_growth_px);
+    obs.cost.reset(StereoReprojectionResidual::Create(camera_, o, sigma_px));
   }
 }
 

@@ -51,7 +51,8 @@ std::vector<Eigen::Vector3d> Wall() {
 }
 
 // Frame k's stereo tracks of the points in view, with a repeatable sub-pixel error.
-std::vector<Track> TracksAt(int k, const StereoCamera& cam, const std::vector<Eigen::Vector3d>& points) {
+// fixed_age >= 0: every track reports that age instead of k.
+std::vector<Track> TracksAt(int k, const StereoCamera& cam, const std::vector<Eigen::Vector3d>& points, int fixed_age = -1) {
   Eigen::Isometry3d T_odom_body = Eigen::Isometry3d::Identity();
   T_odom_body.translation() = Eigen::Vector3d(kSpeedMps * kFrameDt * k, 0, 0);
   const Eigen::Isometry3d T_cam_odom = (T_odom_body * cam.T_body_cam).inverse();
@@ -64,7 +65,7 @@ std::vector<Track> TracksAt(int k, const StereoCamera& cam, const std::vector<Ei
                          static_cast<float>(cam.fy * P.y() / P.z() + cam.cy + 0.3 * std::cos(2.3 * i + 1.1 * k)));
     t.right = t.left - cv::Point2f(static_cast<float>(cam.fx * cam.baseline_m / P.z() + 0.2 * std::sin(0.7 * i + k)), 0.0f);
     t.has_right = true;
-    t.age = k;
+    t.age = fixed_age >= 0 ? fixed_age : k;
     if (t.left.x < 0 || t.left.x > 343 || t.left.y < 0 || t.left.y > 255 || t.right.x < 0) continue;
     tracks.push_back(t);
   }
@@ -95,10 +96,10 @@ class HeapShuffler {
 
 struct Result {
   std::vector<double> pose, speed_bias;
+  Matrix6d cov;  ///< of the newest pose
 };
 
-Result RunWindow(HeapShuffler* shuffler) {
-  VioConfig config;
+Result RunWindow(HeapShuffler* shuffler, const VioConfig& config = VioConfig{}, int fixed_age = -1) {
   const StereoCamera cam = Camera();
   const std::vector<Eigen::Vector3d> points = Wall();
   VioWindow window(config, cam);
@@ -107,7 +108,7 @@ Result RunWindow(HeapShuffler* shuffler) {
       Eigen::Vector3d::Constant(1e-3), Eigen::Vector3d::Constant(0.01);
   window.Start(0, Eigen::Isometry3d::Identity(), Eigen::Vector3d(kSpeedMps, 0, 0), Eigen::Vector3d::Zero(),
                Eigen::Vector3d::Zero(), sigma);
-  window.AddObservations(TracksAt(0, cam, points));
+  window.AddObservations(TracksAt(0, cam, points, fixed_age));
   const Eigen::Vector3d gyro = Eigen::Vector3d::Zero(), accel(0, 0, config.imu.gravity_mps2);
   for (int k = 1; k < kFrames; ++k) {
     auto pre = std::make_shared<ImuPreintegration>(window.newest().gyro_bias(), window.newest().accel_bias(), config.imu);
@@ -115,13 +116,15 @@ Result RunWindow(HeapShuffler* shuffler) {
     if (shuffler) shuffler->Shuffle();
     window.AddState(static_cast<int64_t>(std::llround(k * kFrameDt * 1e9)), pre);
     if (shuffler) shuffler->Shuffle();
-    window.AddObservations(TracksAt(k, cam, points));
+    window.AddObservations(TracksAt(k, cam, points, fixed_age));
     if (shuffler) shuffler->Shuffle();
     window.Optimize();
     window.MarginalizeIfFull();
   }
   const WindowState& s = window.newest();
-  return {{s.pose, s.pose + kPoseSize}, {s.speed_bias, s.speed_bias + kSpeedBiasSize}};
+  const WindowCovariance wc = window.Covariance();
+  EXPECT_TRUE(wc.valid);
+  return {{s.pose, s.pose + kPoseSize}, {s.speed_bias, s.speed_bias + kSpeedBiasSize}, wc.newest};
 }
 
 double LargestDifference(const std::vector<double>& a, const std::vector<double>& b) {
@@ -139,6 +142,34 @@ TEST(VioWindow, TheResultDoesNotDependOnWhereTheHeapPutItsBlocks) {
   EXPECT_EQ(plain.pose, shuffled.pose) << "largest difference " << LargestDifference(plain.pose, shuffled.pose);
   EXPECT_EQ(plain.speed_bias, shuffled.speed_bias)
       << "largest difference " << LargestDifference(plain.speed_bias, shuffled.speed_bias);
+}
+
+}  // namespace
+}  // namespace regolith::slam::vio
+
+namespace regolith::slam::vio {
+namespace {
+
+// KLT chained frame to frame drifts as a random walk (0.3 px per √frame measured on quick lab
+// against the exact projections): an observation after `age` frames has
+// σ² = pixel_sigma_px² + age·pixel_sigma_growth_px². Tracks that all report age 9 under the
+// growing model must give exactly the window of a flat σ = √(0.5² + 9·0.3²) ≈ 1.03 px, and at
+// age 0 exactly that of σ = pixel_sigma_px.
+TEST(VioWindow, ATracksPixelSigmaGrowsWithItsAgeAsARandomWalk) {
+  VioConfig growing;
+  growing.pixel_sigma_px = 0.5;
+  growing.pixel_sigma_growth_px = 0.3;
+  VioConfig flat_old = growing, flat_new = growing;
+  flat_old.pixel_sigma_growth_px = flat_new.pixel_sigma_growth_px = 0.0;
+  flat_old.pixel_sigma_px = std::sqrt(0.5 * 0.5 + 9 * 0.3 * 0.3);
+  const Result old_growing = RunWindow(nullptr, growing, 9), old_flat = RunWindow(nullptr, flat_old, 9);
+  const Result new_growing = RunWindow(nullptr, growing, 0), new_flat = RunWindow(nullptr, flat_new, 0);
+  EXPECT_LT(LargestDifference(old_growing.pose, old_flat.pose), 1e-9);
+  EXPECT_LT((old_growing.cov - old_flat.cov).norm(), 1e-9 * old_flat.cov.norm());
+  EXPECT_LT(LargestDifference(new_growing.pose, new_flat.pose), 1e-9);
+  EXPECT_LT((new_growing.cov - new_flat.cov).norm(), 1e-9 * new_flat.cov.norm());
+  // Old tracks are worth less: the newest pose is less certain.
+  EXPECT_GT(old_growing.cov.trace(), 1.5 * new_growing.cov.trace());
 }
 
 }  // namespace
