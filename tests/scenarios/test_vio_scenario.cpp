@@ -207,6 +207,61 @@ TEST(ScenarioVio, BlackFrameDroppedFrameAndImuGapAreReportedAndRecoveredFrom) {
 namespace regolith::scenarios {
 namespace {
 
+// The quick lab loop rendered frame by frame and tracked as the VIO tracks it, each frame's KLT
+// started at the exact rotation's infinite homography (the gyro prediction of an exact gyro).
+class TrackedLoop {
+ public:
+  TrackedLoop()
+      : s_(ParseScenarioText(kLoop, "vio_lab_loop.yaml")),
+        terrain_(terrain::Generate(s_.terrain)),
+        trajectory_(ScenarioPath(s_), terrain_.height),
+        renderer_(terrain_, s_.rig, s_.render),
+        source_(s_, trajectory_, renderer_),
+        rectifier_(ToRectifier(s_.rig)),
+        tracker_(slam::FeatureTrackerConfig{}) {}
+  int frames() const { return FrameCount(s_, trajectory_.duration_s(), 0); }
+  const Eigen::Matrix3d& K() const { return rectifier_.calibration().K; }
+  /// Renders and tracks the next frame; `pair` receives its images, depth and exact poses.
+  const std::vector<slam::vio::Track>& Next(sim::StereoPair* pair) {
+    const int64_t t_ns = FrameTimeNs(s_, k_);
+    *pair = source_.Render(k_, t_ns);
+    const slam::StereoFrame frame = ToStereoFrame(t_ns, *pair, rectifier_);
+    const Eigen::Matrix3d H = K() * pair->T_world_left.linear().transpose() * T_world_previous_.linear() * K().inverse();
+    cv::Matx33d H_cur_prev;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) H_cur_prev(i, j) = H(i, j);
+    T_world_previous_ = pair->T_world_left;
+    return tracker_.Process(frame.left, frame.right, k_++ ? &H_cur_prev : nullptr);
+  }
+
+ private:
+  Scenario s_;
+  terrain::Terrain terrain_;
+  sim::Trajectory trajectory_;
+  sim::StereoRenderer renderer_;
+  FrameSource source_;
+  slam::io::StereoRectifier rectifier_;
+  slam::vio::FeatureTracker tracker_;
+  Eigen::Isometry3d T_world_previous_ = Eigen::Isometry3d::Identity();
+  int k_ = 0;
+};
+
+// Camera-frame point at pixel p of a z-depth image; false at a depth edge or off the depth.
+bool PointAt(const cv::Mat& depth, const Eigen::Matrix3d& K, const cv::Point2f& p, Eigen::Vector3d* P) {
+  const int x = cvRound(p.x), y = cvRound(p.y);
+  if (x < 1 || y < 1 || x >= depth.cols - 1 || y >= depth.rows - 1) return false;
+  double z_min = 0, z_max = 0;
+  cv::minMaxLoc(depth(cv::Rect(x - 1, y - 1, 3, 3)), &z_min, &z_max);
+  if (z_min <= 0 || z_max > 1.05 * z_min) return false;
+  const double z = depth.at<float>(y, x);
+  *P = Eigen::Vector3d((p.x - K(0, 2)) * z / K(0, 0), (p.y - K(1, 2)) * z / K(1, 1), z);
+  return true;
+}
+
+cv::Point2f Projection(const Eigen::Matrix3d& K, const Eigen::Vector3d& P) {
+  return {static_cast<float>(K(0, 0) * P.x() / P.z() + K(0, 2)), static_cast<float>(K(1, 1) * P.y() / P.z() + K(1, 2))};
+}
+
 struct TurnTrackError {
   double mean_along_flow_px = 0;  ///< mean signed error along the true flow (< 0: short of it)
   double mean_abs_px = 0;
@@ -218,42 +273,19 @@ struct TurnTrackError {
 // homography. Each track is scored against the exact image motion of its point, from the
 // rendered z-depth and the exact camera poses (points at depth edges are left out).
 TurnTrackError TrackErrorInTheFirstTurn() {
-  const Scenario s = ParseScenarioText(kLoop, "vio_lab_loop.yaml");
-  const terrain::Terrain terrain = terrain::Generate(s.terrain);
-  const sim::Trajectory trajectory(ScenarioPath(s), terrain.height);
-  const sim::StereoRenderer renderer(terrain, s.rig, s.render);
-  FrameSource source(s, trajectory, renderer);
-  const slam::io::StereoRectifier rectifier = ToRectifier(s.rig);
-  const Eigen::Matrix3d& K = rectifier.calibration().K;
-  slam::vio::FeatureTracker tracker(slam::FeatureTrackerConfig{});
+  TrackedLoop loop;
+  const Eigen::Matrix3d& K = loop.K();
   std::map<int64_t, cv::Point2f> previous;
-  cv::Mat previous_depth;
-  Eigen::Isometry3d T_world_previous = Eigen::Isometry3d::Identity();
+  sim::StereoPair pair, previous_pair;
   TurnTrackError r;
   for (int k = 0; k <= 75; ++k) {
-    const int64_t t_ns = FrameTimeNs(s, k);
-    const sim::StereoPair pair = source.Render(k, t_ns);
-    const slam::StereoFrame frame = ToStereoFrame(t_ns, pair, rectifier);
-    const Eigen::Matrix3d H = K * pair.T_world_left.linear().transpose() * T_world_previous.linear() * K.inverse();
-    cv::Matx33d H_cur_prev;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) H_cur_prev(i, j) = H(i, j);
-    const auto& tracks = tracker.Process(frame.left, frame.right, k ? &H_cur_prev : nullptr);
+    const auto& tracks = loop.Next(&pair);
     for (const auto& t : tracks) {
-      if (k < 64 || t.age == 0 || !previous.count(t.id)) continue;
-      const cv::Point2f p0 = previous[t.id];
-      const int x = cvRound(p0.x), y = cvRound(p0.y);
-      if (x < 1 || y < 1 || x >= previous_depth.cols - 1 || y >= previous_depth.rows - 1) continue;
-      cv::Mat z3 = previous_depth(cv::Rect(x - 1, y - 1, 3, 3));
-      double z_min = 0, z_max = 0;
-      cv::minMaxLoc(z3, &z_min, &z_max);
-      if (z_min <= 0 || z_max > 1.05 * z_min) continue;
-      const double z = previous_depth.at<float>(y, x);
-      const Eigen::Vector3d P = pair.T_world_left.inverse() * T_world_previous *
-                                Eigen::Vector3d((p0.x - K(0, 2)) * z / K(0, 0), (p0.y - K(1, 2)) * z / K(1, 1), z);
-      const cv::Point2f exact(static_cast<float>(K(0, 0) * P.x() / P.z() + K(0, 2)),
-                              static_cast<float>(K(1, 1) * P.y() / P.z() + K(1, 2)));
-      const cv::Point2f flow = exact - p0;
+      Eigen::Vector3d P0;
+      if (k < 64 || t.age == 0 || !previous.count(t.id) || !PointAt(previous_pair.left.depth, K, previous[t.id], &P0))
+        continue;
+      const cv::Point2f exact = Projection(K, pair.T_world_left.inverse() * previous_pair.T_world_left * P0);
+      const cv::Point2f flow = exact - previous[t.id];
       if (cv::norm(flow) < 5.0) continue;  // the turn's start and end
       const double along = (t.left - exact).dot(flow) / cv::norm(flow);
       r.mean_along_flow_px += along;
@@ -262,8 +294,7 @@ TurnTrackError TrackErrorInTheFirstTurn() {
     }
     previous.clear();
     for (const auto& t : tracks) previous[t.id] = t.left;
-    previous_depth = pair.left.depth.clone();
-    T_world_previous = pair.T_world_left;
+    previous_pair = pair;
   }
   if (r.tracks) {
     r.mean_along_flow_px /= r.tracks;
@@ -272,7 +303,7 @@ TurnTrackError TrackErrorInTheFirstTurn() {
   return r;
 }
 
-// Measured 2026-12-24: mean error along the flow 0.00 px (|.| 0.28 px) over 835 tracks. With
+// Measured 2026-12-24: mean error along the flow −0.03 px (|.| 0.26 px) over 837 tracks. With
 // corners taken relative to each grid cell's best (until this test), a third of them lay on
 // the blank lab wall, tracks came out −0.20 px short (−0.41 px beyond 2.5 m), and the VIO's yaw
 // lost 0.2 % of every turn. The rotation-only start is itself ~1.1 px short (the translation's
@@ -286,52 +317,26 @@ TEST(ScenarioVio, TracksInAFastTurnAreNotPulledTowardsTheGyroGuess) {
   EXPECT_LT(e.mean_abs_px, 0.4);
 }
 
-}  // namespace
-}  // namespace regolith::scenarios
-
-namespace regolith::scenarios {
-namespace {
-
 // |error| per axis of every track position against the exact projection of the point where the
 // track was born (rendered z-depth, exact poses), by track age, over the quick lab loop.
 std::vector<std::vector<double>> TrackErrorByAge(int max_age) {
-  const Scenario s = ParseScenarioText(kLoop, "vio_lab_loop.yaml");
-  const terrain::Terrain terrain = terrain::Generate(s.terrain);
-  const sim::Trajectory trajectory(ScenarioPath(s), terrain.height);
-  const sim::StereoRenderer renderer(terrain, s.rig, s.render);
-  FrameSource source(s, trajectory, renderer);
-  const slam::io::StereoRectifier rectifier = ToRectifier(s.rig);
-  const Eigen::Matrix3d& K = rectifier.calibration().K;
-  slam::vio::FeatureTracker tracker(slam::FeatureTrackerConfig{});
+  TrackedLoop loop;
+  const Eigen::Matrix3d& K = loop.K();
   std::map<int64_t, Eigen::Vector3d> p_world_birth;
-  Eigen::Isometry3d T_world_previous = Eigen::Isometry3d::Identity();
   std::vector<std::vector<double>> errors(max_age + 1);
-  const int frames = FrameCount(s, trajectory.duration_s(), 0);
-  for (int k = 0; k < frames; ++k) {
-    const int64_t t_ns = FrameTimeNs(s, k);
-    const sim::StereoPair pair = source.Render(k, t_ns);
-    const slam::StereoFrame frame = ToStereoFrame(t_ns, pair, rectifier);
-    const Eigen::Matrix3d H = K * pair.T_world_left.linear().transpose() * T_world_previous.linear() * K.inverse();
-    cv::Matx33d H_cur_prev;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) H_cur_prev(i, j) = H(i, j);
-    for (const auto& t : tracker.Process(frame.left, frame.right, k ? &H_cur_prev : nullptr)) {
+  sim::StereoPair pair;
+  for (int k = 0, frames = loop.frames(); k < frames; ++k) {
+    for (const auto& t : loop.Next(&pair)) {
+      Eigen::Vector3d P;
       if (t.age == 0) {
-        const int x = cvRound(t.left.x), y = cvRound(t.left.y);
-        double z_min = 0, z_max = 0;
-        cv::minMaxLoc(pair.left.depth(cv::Rect(x - 1, y - 1, 3, 3)), &z_min, &z_max);
-        if (z_min <= 0 || z_max > 1.05 * z_min) continue;  // depth edge
-        const double z = pair.left.depth.at<float>(y, x);
-        p_world_birth[t.id] = pair.T_world_left * Eigen::Vector3d((t.left.x - K(0, 2)) * z / K(0, 0),
-                                                                  (t.left.y - K(1, 2)) * z / K(1, 1), z);
+        if (PointAt(pair.left.depth, K, t.left, &P)) p_world_birth[t.id] = pair.T_world_left * P;
         continue;
       }
       if (!p_world_birth.count(t.id) || t.age > max_age) continue;
-      const Eigen::Vector3d P = pair.T_world_left.inverse() * p_world_birth[t.id];
-      errors[t.age].push_back(std::abs(t.left.x - (K(0, 0) * P.x() / P.z() + K(0, 2))));
-      errors[t.age].push_back(std::abs(t.left.y - (K(1, 1) * P.y() / P.z() + K(1, 2))));
+      const cv::Point2f exact = Projection(K, pair.T_world_left.inverse() * p_world_birth[t.id]);
+      errors[t.age].push_back(std::abs(t.left.x - exact.x));
+      errors[t.age].push_back(std::abs(t.left.y - exact.y));
     }
-    T_world_previous = pair.T_world_left;
   }
   return errors;
 }
