@@ -21,9 +21,10 @@ std::vector<cv::Mat> Pyramid(const cv::Mat& image, const FeatureTrackerConfig& c
 
 // Pixels between a KLT window's centre and the image edge when the window, bilinearly sampled,
 // lies wholly inside the image. Closer to the edge OpenCV samples its reflected border, which
-// does not move with the scene and pulls the flow towards zero: in the 45°/s turns of quick lab
-// the tracks came out ~1 % short and the yaw drifted 0.4° per 90° turned.
-float WindowMargin(const FeatureTrackerConfig& c) { return static_cast<float>(c.klt_window_px / 2 + 1); }
+// does not move with the scene. (Measured on quick lab, this margin alone changed the yaw drift
+// little, −3.4° → −3.2° over the run with vision dominant; the drift's cause was noise corners,
+// see Detect.)
+int WindowMargin(const FeatureTrackerConfig& c) { return c.klt_window_px / 2 + 1; }
 
 bool Inside(const cv::Point2f& p, const cv::Size& size, float margin) {
   return p.x >= margin && p.y >= margin && p.x <= size.width - 1 - margin && p.y <= size.height - 1 - margin;
@@ -44,7 +45,7 @@ std::vector<uchar> TrackChecked(const std::vector<cv::Mat>& from, const std::vec
   const cv::Size size = from[0].size();
   for (size_t i = 0; i < p0.size(); ++i) {
     const cv::Point2f d = back[i] - p0[i];
-    ok[i] = ok[i] && back_ok[i] && Inside((*p1)[i], size, WindowMargin(c)) && d.dot(d) <= c.max_fb_error_px * c.max_fb_error_px;
+    ok[i] = ok[i] && back_ok[i] && Inside((*p1)[i], size, static_cast<float>(WindowMargin(c))) && d.dot(d) <= c.max_fb_error_px * c.max_fb_error_px;
   }
   return ok;
 }
@@ -173,7 +174,7 @@ void FeatureTracker::Detect(const cv::Mat& left) {
   const int missing = config_.max_features - static_cast<int>(tracks_.size());
   if (missing <= 0) return;
   cv::Mat mask(left.size(), CV_8UC1, cv::Scalar(0));
-  const int margin = static_cast<int>(std::ceil(WindowMargin(config_)));
+  const int margin = WindowMargin(config_);
   if (left.cols <= 2 * margin || left.rows <= 2 * margin) return;
   mask(cv::Rect(margin, margin, left.cols - 2 * margin, left.rows - 2 * margin)).setTo(255);
   for (const Track& t : tracks_) cv::circle(mask, t.left, static_cast<int>(config_.min_distance_px), cv::Scalar(0), -1);
