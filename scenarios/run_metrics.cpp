@@ -17,7 +17,7 @@ std::vector<Eigen::Vector3f> CloudPoints(const slam::Submap& s) {
 std::vector<slam::LoopConstraint> ToLoopConstraints(const std::vector<slam::ConstraintRecord>& records) {
   std::vector<slam::LoopConstraint> out;
   out.reserve(records.size());
-  for (const auto& r : records) out.push_back({r.query_id, r.match_id, r.modality, r.accepted, r.T_query_match});
+  for (const auto& r : records) out.push_back({r.query_id, r.match_id, r.modality, r.accepted, r.T_query_match, r.cov});
   return out;
 }
 

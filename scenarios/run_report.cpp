@@ -41,7 +41,12 @@ Json LoopJson(const slam::LoopMetrics& m) {
   return {{"should_match", m.should_match}, {"queued", m.queued},       {"accepted", m.accepted},
           {"correct", m.correct},           {"recalled", m.recalled},   {"false_constraints", m.false_constraints},
           {"loop_recall", m.loop_recall},   {"loop_precision", m.loop_precision},
-          {"candidate_recall", m.candidate_recall}};
+          {"candidate_recall", m.candidate_recall},
+          {"nees", {{"mean", m.nees.mean},
+                    {"rotation_mean", m.nees.rotation_mean},
+                    {"position_mean", m.nees.position_mean},
+                    {"yaw_mean", m.nees.yaw_mean},
+                    {"count", m.nees.count}}}};
 }
 
 Json RpeJson(const slam::RpeResult& r) {

@@ -32,6 +32,15 @@ std::string Number(double v, const char* format) {
   return buf;
 }
 
+// "6-dof / rotation / position" NEES of a modality's correct constraints; "–" without any (or
+// in a report written before the field existed).
+std::string NeesCell(const Json& loops) {
+  if (!loops.contains("nees") || loops["nees"].value("count", 0) == 0) return "–";
+  const Json& n = loops["nees"];
+  return Number(n["mean"], "%.1f") + " / " + Number(n["rotation_mean"], "%.1f") + " / " +
+         Number(n["position_mean"], "%.1f");
+}
+
 }  // namespace
 
 std::string PaperTableMarkdown(const Json& report) {
@@ -54,12 +63,13 @@ std::string PaperTableMarkdown(const Json& report) {
 std::string LoopTableMarkdown(const Json& report) {
   std::ostringstream md;
   md << "| strategy | modality | should match | queued | accepted | correct | recall | precision | false "
-        "constraints | candidate recall |\n|---|---|---|---|---|---|---|---|---|---|\n";
+        "constraints | candidate recall | NEES of the correct: 6-dof / rotation / position |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const char* name : kStrategies) {
     if (!report["strategies"].contains(name)) continue;
     const Json& s = report["strategies"][name];
     if (!s.value("available", false)) {
-      md << "| " << name << " | – | unavailable: " << s.value("unavailable", "") << " | | | | | | | |\n";
+      md << "| " << name << " | – | unavailable: " << s.value("unavailable", "") << " | | | | | | | | |\n";
       continue;
     }
     for (const char* modality : {"3d", "kf", "all"}) {
@@ -71,7 +81,7 @@ std::string LoopTableMarkdown(const Json& report) {
       md << "| " << name << " | " << modality << " | " << l["should_match"] << " | " << l["queued"] << " | "
          << l["accepted"] << " | " << l["correct"] << " | " << Number(l["loop_recall"], "%.2f") << " | "
          << Number(l["loop_precision"], "%.2f") << " | " << l["false_constraints"] << " | "
-         << Number(l["candidate_recall"], "%.2f") << " |\n";
+         << Number(l["candidate_recall"], "%.2f") << " | " << NeesCell(l) << " |\n";
     }
   }
   return md.str();
@@ -112,7 +122,10 @@ void WriteReportMarkdown(const Json& report, const std::string& out_dir) {
      << "## Pose accuracy (per-submap-origin errors, as the paper's tables)\n\n"
      << PaperTableMarkdown(report) << OdometryMarkdown(report) << "\n## Loop closures against ground truth\n\n"
      << "A constraint is correct within " << report["loop_truth"]["max_position_error_m"] << " m and "
-     << Number(report["loop_truth"]["max_angle_error_deg"], "%.1f") << "°.\n\n"
+     << Number(report["loop_truth"]["max_angle_error_deg"], "%.1f")
+     << "°. The NEES is the mean over the correct constraints of their error against the exact relative "
+        "pose, weighed by the covariance the matcher reported: 6 / 3 / 3 for an honest one, more for an "
+        "overconfident one.\n\n"
      << LoopTableMarkdown(report) << "\n## Expectations (`expect:`)\n\n";
   for (const auto& c : report["expect"]["checks"])
     md << "- " << (c["passed"].get<bool>() ? "pass" : "**MISS**") << ": " << c["message"].get<std::string>() << '\n';

@@ -141,6 +141,8 @@ LoopMetrics EvaluateLoops(const std::vector<PairTruth>& truth, const std::vector
                           const std::string& modality, const LoopTruthConfig& config) {
   LoopMetrics m;
   std::set<std::pair<int64_t, int64_t>> queued, recalled;
+  std::vector<Eigen::Isometry3d> correct_est, correct_gt;
+  std::vector<Matrix6d> correct_cov;
   for (const auto& c : constraints) {
     queued.insert({c.query_id, c.match_id});  // the queue is shared by every modality
     if (modality != "all" && c.modality != modality) continue;
@@ -149,6 +151,9 @@ LoopMetrics EvaluateLoops(const std::vector<PairTruth>& truth, const std::vector
     if (IsCorrect(c, truth, config)) {
       ++m.correct;
       recalled.insert({c.query_id, c.match_id});
+      correct_est.push_back(c.T_query_match);
+      correct_gt.push_back(FindPair(truth, c.query_id, c.match_id)->T_query_match_gt);
+      correct_cov.push_back(c.cov);
     } else {
       ++m.false_constraints;
     }
@@ -164,6 +169,7 @@ LoopMetrics EvaluateLoops(const std::vector<PairTruth>& truth, const std::vector
     m.candidate_recall = double(m.queued) / m.should_match;
   }
   if (m.accepted > 0) m.loop_precision = double(m.correct) / m.accepted;
+  m.nees = PoseNees(correct_est, correct_gt, correct_cov);
   return m;
 }
 

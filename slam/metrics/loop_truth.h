@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "slam/common/config_fields.h"
+#include "slam/common/types.h"
+#include "slam/metrics/pose_error.h"
 
 namespace regolith::slam {
 
@@ -67,6 +69,7 @@ struct LoopConstraint {
   std::string modality;  ///< "3d", "kf" ("none": queued, no matcher ran)
   bool accepted = false;
   Eigen::Isometry3d T_query_match = Eigen::Isometry3d::Identity();
+  Matrix6d cov = Matrix6d::Zero();  ///< reported covariance of T_query_match (se3.h convention); 0 = none
 };
 
 struct ConstraintError {
@@ -87,6 +90,10 @@ struct LoopMetrics {
   double loop_recall = 0.0;    ///< recalled / should_match (0 when none should match)
   double loop_precision = 1.0; ///< correct / accepted (1 when nothing was accepted)
   double candidate_recall = 0.0;  ///< queued / should_match (0 when none should match)
+  /// NEES of the reported covariance over the correct accepted constraints with a positive-
+  /// definite one (6 / 3 / 3 / 1 when consistent). False constraints are left out: precision
+  /// counts them, and one of them would set the mean alone.
+  NeesResult nees;
 };
 
 /// Metrics over `constraints` whose modality is `modality` ("all": every modality).

@@ -36,6 +36,13 @@ TEST_P(RunQuick, MeetsItsExpectBlock) {
   EXPECT_FALSE(expect.checks.empty()) << GetParam() << ": nothing was checked";
   for (const auto& c : expect.checks) EXPECT_TRUE(c.passed) << GetParam() << ": " << c.message;
   for (const auto& st : evaluation.strategies) EXPECT_TRUE(st.unavailable.empty()) << st.strategy << ": " << st.unavailable;
+  // Every accepted constraint carries the matcher's covariance into the evaluation, so the loop
+  // table's NEES covers every correct one (its value is measured and printed, not bounded).
+  for (const auto& st : evaluation.strategies) {
+    const slam::LoopMetrics& loops = st.loops.at("all");
+    EXPECT_EQ(loops.nees.count, loops.correct) << st.strategy << ": a correct constraint without a covariance";
+    EXPECT_EQ(report["strategies"][st.strategy]["loops"]["all"]["nees"]["count"].get<int>(), loops.nees.count);
+  }
   // The odometry alone: every accepted frame scored, and the simulated odometry's reported
   // covariance consistent with its drift. One run is one random-walk realisation, whose
   // path-mean NEES spreads widely around 6 (for a 1-D random walk the path mean of W²/σ²(t)

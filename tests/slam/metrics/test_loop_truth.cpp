@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "slam/metrics/loop_truth.h"
+#include "slam/common/se3.h"
 #include "slam/metrics/pose_error.h"
 
 namespace regolith::slam {
@@ -87,6 +88,32 @@ TEST(LoopMetrics, RecallPrecisionFalseConstraintsAndCandidateRecallPerModality) 
   EXPECT_EQ(EvaluateLoops(truth, constraints, "3d", config).false_constraints, 1);
   constraints[0].T_query_match = Pose(0.1 + 0.0520, 1.0, 0);
   EXPECT_EQ(EvaluateLoops(truth, constraints, "3d", config).false_constraints, 0);
+}
+
+TEST(LoopMetrics, NeesWeighsACorrectConstraintsErrorByItsCovarianceInTheQueryFrame) {
+  // The truth is turned by 40° about z, so an error taken in the wrong frame (T_est·T_gt⁻¹,
+  // the left perturbation) would fall on other axes of the anisotropic covariance.
+  const Eigen::Isometry3d T_gt = Pose(0.7, 1, 0.5);
+  const std::vector<PairTruth> truth = {{3, 0, 0.8, true, T_gt}, {5, 2, 0.6, true, Pose(0, 0, 2)}};
+  Vector6d xi;
+  xi << 0.0, 0.0, 0.004, 0.02, 0.0, 0.0;  // 0.23° of yaw, 2 cm along the truth's x
+  Matrix6d cov = Matrix6d::Zero();
+  cov.diagonal() << 1e-4, 1e-4, 4e-6, 1e-4, 1e-2, 1e-2;  // σ: yaw 2 mrad, x 1 cm, y and z 10 cm
+  std::vector<LoopConstraint> constraints = {
+      {3, 0, "kf", true, Oplus(T_gt, xi), cov},
+      {5, 2, "kf", true, Pose(0, 1.0, 2), cov},        // false (1 m off): not in the NEES
+      {5, 2, "3d", true, Pose(0, 0.05, 2), Matrix6d::Zero()},  // correct, but no covariance
+  };
+  const LoopMetrics kf = EvaluateLoops(truth, constraints, "kf", LoopTruthConfig{});
+  ASSERT_EQ(kf.nees.count, 1);
+  EXPECT_NEAR(kf.nees.rotation_mean, 0.004 * 0.004 / 4e-6, 1e-6);    // 4
+  EXPECT_NEAR(kf.nees.position_mean, 0.02 * 0.02 / 1e-4, 1e-6);      // 4
+  EXPECT_NEAR(kf.nees.mean, 8.0, 1e-6);
+  EXPECT_NEAR(kf.nees.yaw_mean, 4.0, 1e-6) << "the query frame is gravity aligned: yaw is its z";
+  const LoopMetrics d3 = EvaluateLoops(truth, constraints, "3d", LoopTruthConfig{});
+  EXPECT_EQ(d3.correct, 1);
+  EXPECT_EQ(d3.nees.count, 0) << "a zero covariance is not weighed";
+  EXPECT_EQ(EvaluateLoops(truth, constraints, "all", LoopTruthConfig{}).nees.count, 1);
 }
 
 TEST(LoopMetrics, NothingAcceptedHasPrecisionOneAndRecallZero) {
