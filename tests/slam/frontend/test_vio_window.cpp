@@ -144,11 +144,6 @@ TEST(VioWindow, TheResultDoesNotDependOnWhereTheHeapPutItsBlocks) {
       << "largest difference " << LargestDifference(plain.speed_bias, shuffled.speed_bias);
 }
 
-}  // namespace
-}  // namespace regolith::slam::vio
-
-namespace regolith::slam::vio {
-namespace {
 
 // KLT chained frame to frame drifts as a random walk (0.3 px per √frame measured on quick lab
 // against the exact projections): an observation after `age` frames has
