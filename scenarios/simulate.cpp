@@ -20,6 +20,7 @@
 #include "sim/export/sensor_truth_writer.h"
 #include "sim/export/tum_rgbd_writer.h"
 #include "sim/motion/imu.h"
+#include "sim/motion/terrain_follow.h"
 #include "sim/motion/trajectory.h"
 #include "sim/render/exposure.h"
 #include "sim/render/renderer.h"
@@ -241,7 +242,7 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   time.motion_s = SecondsSince(t0);
 
   t0 = Clock::now();
-  const sim::StereoRenderer renderer(terrain, s.rig, s.render, sensors.true_rig);
+  const sim::StereoRenderer renderer(terrain, s.rig, s.render, sensors.true_rig, sim::motion::WheelContactsBody(s.path));
   time.scene_s = SecondsSince(t0);
 
   t0 = Clock::now();

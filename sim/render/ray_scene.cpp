@@ -118,7 +118,7 @@ void RayScene::Impl::AttachRocks(const terrain::Terrain& terrain) {
   }
 }
 
-RayScene::RayScene(const terrain::Terrain& terrain) : impl_(std::make_unique<Impl>()) {
+RayScene::RayScene(const terrain::Terrain& terrain, const terrain::Mesh& rover_body) : impl_(std::make_unique<Impl>()) {
   const terrain::Heightfield& hf = terrain.height;
   if (hf.nx < 2 || hf.ny < 2 || hf.z.size() != static_cast<size_t>(hf.nx) * hf.ny)
     throw std::invalid_argument("RayScene: heightfield must be at least 2x2 with nx*ny heights, got " +
@@ -148,6 +148,13 @@ RayScene::RayScene(const terrain::Terrain& terrain) : impl_(std::make_unique<Imp
   impl_->AttachRocks(terrain);
   impl_->BuildRockNormals(terrain);
   rtcCommitScene(impl_->root);
+  if (!rover_body.triangles.empty()) {
+    impl_->rover = rtcNewScene(impl_->device);
+    RTCGeometry g = NewTriangleGeometry(impl_->device, rover_body);
+    rtcAttachGeometry(impl_->rover, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(impl_->rover);
+  }
   impl_->ThrowOnError("build");
 }
 
@@ -247,6 +254,20 @@ void RayScene::Occluded16(const RayPacket16& rays, uint8_t occluded[kPacketSize]
   rtcOccluded16(rays.valid, impl_->root, &context, &r);
   // Embree marks an occluded ray by setting tfar to -inf.
   for (int i = 0; i < kPacketSize; ++i) occluded[i] = rays.valid[i] != 0 && r.tfar[i] < 0.0f;
+}
+
+bool RayScene::has_rover() const { return impl_->rover != nullptr; }
+
+void RayScene::OccludedByRover16(const RayPacket16& rays_body, uint8_t occluded[kPacketSize]) const {
+  for (int i = 0; i < kPacketSize; ++i) occluded[i] = 0;
+  if (!impl_->rover) return;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT;
+  alignas(64) RTCRay16 r;
+  ToEmbree(rays_body, &r);
+  rtcOccluded16(rays_body.valid, impl_->rover, &context, &r);
+  for (int i = 0; i < kPacketSize; ++i) occluded[i] = rays_body.valid[i] != 0 && r.tfar[i] < 0.0f;
 }
 
 }  // namespace regolith::sim

@@ -53,8 +53,9 @@ class ScopedFlushDenormals {
 
 class RayScene {
  public:
-  /// Builds the BVHs. The terrain must outlive the scene only during construction.
-  explicit RayScene(const terrain::Terrain& terrain);
+  /// Builds the BVHs. The terrain must outlive the scene only during construction. A non-empty
+  /// rover_body (body frame, rover_body.h) goes into a scene of its own for OccludedByRover16.
+  explicit RayScene(const terrain::Terrain& terrain, const terrain::Mesh& rover_body = terrain::Mesh{});
   ~RayScene();
   RayScene(const RayScene&) = delete;
   RayScene& operator=(const RayScene&) = delete;
@@ -65,6 +66,11 @@ class RayScene {
   /// `coherent` is accepted for symmetry but ignored (see the .cpp: Embree's coherent occlusion
   /// path stalls on instanced scenes).
   void Occluded16(const RayPacket16& rays, uint8_t occluded[kPacketSize], bool coherent) const;
+
+  /// occluded[i] = 1 when active lane i, its origin and direction in the rover's body frame, hits
+  /// the rover body in (tnear, tfar); all 0 without a rover body.
+  void OccludedByRover16(const RayPacket16& rays_body, uint8_t occluded[kPacketSize]) const;
+  bool has_rover() const;
 
   /// Baseline for the benchmark: primary rays of a pinhole camera (distortion ignored) and one
   /// shadow ray towards sun_dir per hit, in 8x8 tiles of 16-wide packets through bare

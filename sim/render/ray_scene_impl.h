@@ -22,6 +22,7 @@ struct RayScene::Impl {
   RTCDevice device = nullptr;
   RTCScene root = nullptr;
   std::vector<RTCScene> prototypes;
+  RTCScene rover = nullptr;  // the rover body in its own frame (shadow tests only), or none
   std::vector<uint8_t> semantic_of_geom;  // root geomID -> terrain::SurfaceId
   std::vector<int32_t> rock_of_geom;      // root geomID -> rock index or -1
   std::vector<Eigen::Matrix3f> rock_normal_matrix;  // object -> world normals (inverse transpose)
@@ -40,6 +41,7 @@ struct RayScene::Impl {
 
   ~Impl() {
     if (root) rtcReleaseScene(root);
+    if (rover) rtcReleaseScene(rover);
     for (RTCScene s : prototypes) rtcReleaseScene(s);
     if (device) rtcReleaseDevice(device);
   }

@@ -127,22 +127,37 @@ inline float TerminatorTerm(const Eigen::Vector3f& m, const Eigen::Vector3f& n, 
   return g * (1.0f + g * (1.0f - g));  // -g³ + g² + g
 }
 
+/// An inactive lane that still holds finite data: garbage (NaN) lanes can stall Embree's traversal.
+void ClearLane(const Eigen::Vector3f& l, int i, RayPacket16* rays) {
+  rays->ox[i] = rays->oy[i] = rays->oz[i] = 0.0f;
+  rays->dx[i] = l.x(); rays->dy[i] = l.y(); rays->dz[i] = l.z();
+  rays->tnear[i] = 0.0f;
+  rays->tfar[i] = -1.0f;
+  rays->valid[i] = 0;
+}
+
+void SetLane(const Eigen::Vector3f& o, const Eigen::Vector3f& d, int i, RayPacket16* rays) {
+  rays->ox[i] = o.x(); rays->oy[i] = o.y(); rays->oz[i] = o.z();
+  rays->dx[i] = d.x(); rays->dy[i] = d.y(); rays->dz[i] = d.z();
+  rays->tnear[i] = 1e-4f;
+  rays->tfar[i] = std::numeric_limits<float>::infinity();
+  rays->valid[i] = -1;
+}
+
 /// Shades one packet of hits: BRDF · sun visibility + sky ambient. Ground visibility comes from
-/// the sun map when there is one; everything else casts one (jittered) shadow ray.
+/// the sun map when there is one; everything else casts one (jittered) shadow ray. With a rover,
+/// a sun ray that passes near its body is also tested against the body, in the body's frame.
 void ShadePacket(const ViewShading& sh, const RayPacket16& rays, const HitPacket16& hits, const PacketPixels& px,
                  int sample, float footprint_per_depth, float radiance[kPacketSize], double* shadow_ticks) {
   alignas(64) RayPacket16 shadow;
-  float direct[kPacketSize];
-  bool any_ray = false;
+  alignas(64) RayPacket16 rover;
+  float direct[kPacketSize], visibility[kPacketSize];
+  bool any_ray = false, any_rover = false;
   const Eigen::Vector3f& l = sh.sun_dir;
   for (int i = 0; i < kPacketSize; ++i) {
-    // Inactive lanes still hold finite data: garbage (NaN) lanes can stall Embree's traversal.
-    shadow.ox[i] = shadow.oy[i] = shadow.oz[i] = 0.0f;
-    shadow.dx[i] = l.x(); shadow.dy[i] = l.y(); shadow.dz[i] = l.z();
-    shadow.tnear[i] = 0.0f;
-    shadow.tfar[i] = -1.0f;
-    shadow.valid[i] = 0;
-    direct[i] = 0.0f;
+    ClearLane(l, i, &shadow);
+    ClearLane(l, i, &rover);
+    direct[i] = visibility[i] = radiance[i] = 0.0f;
     if (!px.valid[i]) continue;
     if (hits.semantic[i] == 0) {
       radiance[i] = SkyRadiance(sh.sky_ambient, sh.sky_horizon_ratio, Eigen::Vector3f(rays.dx[i], rays.dy[i], rays.dz[i]));
@@ -159,35 +174,39 @@ void ShadePacket(const ViewShading& sh, const RayPacket16& rays, const HitPacket
     if (sh.smooth_shading) direct[i] *= TerminatorTerm(s.macro, s.n, l);
     if (direct[i] <= 0.0f) continue;
     const bool ground = hits.semantic[i] == static_cast<uint8_t>(terrain::SurfaceId::kGround);
-    const Eigen::Vector3f ng(hits.nx[i], hits.ny[i], hits.nz[i]);
-    if (sh.sun_map && ground) {
-      radiance[i] += direct[i] * sh.sun_map->At(s.p.x(), s.p.y());
-      continue;
-    }
-    if (sh.sun_map && hits.far_prim[i] >= 0) {
-      radiance[i] += direct[i] * sh.sun_map->AtFarField(hits.far_prim[i], hits.far_u[i], hits.far_v[i]);
-      continue;
+    const bool from_map = sh.sun_map && (ground || hits.far_prim[i] >= 0);
+    if (from_map) {
+      visibility[i] = ground ? sh.sun_map->At(s.p.x(), s.p.y())
+                             : sh.sun_map->AtFarField(hits.far_prim[i], hits.far_u[i], hits.far_v[i]);
+      if (!sh.rover) continue;
     }
     Eigen::Vector3f ld = l;
     if (sh.sun_radius_rad > 0.0f) {
       const uint64_t h = HashCombine(sh.jitter_key, (static_cast<uint64_t>(px.v[i]) << 32 | px.u[i]) * 64 + sample);
       ld = JitterSunDirection(l, sh.sun_radius_rad, UnitFloat(h), UnitFloat(h << 24));
     }
+    const Eigen::Vector3f ng(hits.nx[i], hits.ny[i], hits.nz[i]);
     const Eigen::Vector3f o = s.p + 1e-3f * ng;  // 1 mm off the facet against self-intersection
-    shadow.ox[i] = o.x(); shadow.oy[i] = o.y(); shadow.oz[i] = o.z();
-    shadow.dx[i] = ld.x(); shadow.dy[i] = ld.y(); shadow.dz[i] = ld.z();
-    shadow.tnear[i] = 1e-4f;
-    shadow.tfar[i] = std::numeric_limits<float>::infinity();
-    shadow.valid[i] = -1;
+    if (sh.rover && RayMeetsSphere(o, ld, sh.rover->sphere_world)) {
+      SetLane(sh.rover->R_body_world * o + sh.rover->t_body_world, sh.rover->R_body_world * ld, i, &rover);
+      any_rover = true;
+    }
+    if (from_map) continue;
+    SetLane(o, ld, i, &shadow);
+    visibility[i] = 1.0f;
     any_ray = true;
   }
-  if (!any_ray) return;
-  uint8_t occluded[kPacketSize];
+  if (!any_ray && !any_rover) {
+    for (int i = 0; i < kPacketSize; ++i) radiance[i] += direct[i] * visibility[i];
+    return;
+  }
+  uint8_t occluded[kPacketSize] = {0}, by_rover[kPacketSize] = {0};
   const uint64_t t0 = StageTicks();
-  sh.scene->Occluded16(shadow, occluded, true);
+  if (any_ray) sh.scene->Occluded16(shadow, occluded, true);
+  if (any_rover) sh.scene->OccludedByRover16(rover, by_rover);
   *shadow_ticks += static_cast<double>(StageTicks() - t0);
   for (int i = 0; i < kPacketSize; ++i)
-    if (shadow.valid[i] && !occluded[i]) radiance[i] += direct[i];
+    if (!occluded[i] && !by_rover[i]) radiance[i] += direct[i] * visibility[i];
 }
 
 void WriteTruth(const HitPacket16& hits, const PacketPixels& px, RadianceView* out) {

@@ -10,6 +10,7 @@
 
 #include "sim/render/camera.h"
 #include "sim/render/ray_scene.h"
+#include "sim/render/rover_body.h"
 #include "sim/render/render_timings.h"
 #include "sim/render/shading.h"
 #include "sim/render/sun_map.h"
@@ -28,6 +29,14 @@ struct DistortedRayTable {
 std::vector<Eigen::Vector2f> SubPixelOffsets(int spp_side);
 DistortedRayTable BuildDistortedRays(const PinholeCamera& camera, const std::vector<Eigen::Vector2f>& offsets);
 
+/// The rover's pose for one view, for its shadow (rover_body.h): the world -> body transform of
+/// the sun rays and the body's bounding sphere in world coordinates.
+struct RoverPose {
+  Eigen::Matrix3f R_body_world = Eigen::Matrix3f::Identity();
+  Eigen::Vector3f t_body_world = Eigen::Vector3f::Zero();
+  BoundingSphere sphere_world;
+};
+
 struct ViewShading {
   const RayScene* scene = nullptr;
   const terrain::Terrain* terrain = nullptr;
@@ -41,6 +50,9 @@ struct ViewShading {
   float sky_ambient = 0.0f;                   ///< sky irradiance / sun's [-]
   float sky_horizon_ratio = 1.0f;             ///< sky radiance at the horizon / zenith (SkyRadiance) [-]
   uint64_t jitter_key = 0;                    ///< seeds the sun-disc jitter
+  /// Non-null: the scene's rover body casts its shadow; sun rays from hits whose ray meets the
+  /// body's bounding sphere are tested against it (RayScene::OccludedByRover16).
+  const RoverPose* rover = nullptr;
   /// Smooth normals, micro-relief bump and band-limited albedo (issue 12); false = Embree's
   /// facet normals and full-detail albedo, the look before (kept for A/B benches).
   bool smooth_shading = true;

@@ -23,6 +23,7 @@ struct StereoRenderer::State {
   SensorModel sensor;
   std::vector<Eigen::Vector2f> offsets;
   DistortedRayTable distorted[2];
+  BoundingSphere rover_sphere_body;  // of the rover body, when the scene has one
   mutable std::mutex sun_mutex;
   // The last few sun maps, most recent first: scenarios alternate between a few lightings.
   static constexpr size_t kSunMapCache = 4;
@@ -35,11 +36,29 @@ StereoRenderer::StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig 
 StereoRenderer::StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config,
                                RigGeometry geometry)
     : terrain_(terrain), rig_(rig), geometry_(geometry), config_(config) {
+  if (config_.rover.shadow)
+    throw std::invalid_argument("render.rover.shadow: true needs the rover's wheel contacts (a scenario's path footprint)");
+  Init(terrain::Mesh{});
+}
+
+StereoRenderer::StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config,
+                               RigGeometry geometry, const std::array<Eigen::Vector3d, 4>& wheel_contacts_body)
+    : terrain_(terrain), rig_(rig), geometry_(geometry), config_(config) {
+  terrain::Mesh body;
+  if (config_.rover.shadow) {
+    const RoverMount mount{wheel_contacts_body, geometry_.T_body_left.translation(), geometry_.T_body_right.translation()};
+    body = BuildRoverMesh(config_.rover, mount);
+  }
+  Init(body);
+}
+
+void StereoRenderer::Init(const terrain::Mesh& rover_body) {
   std::string why;
   if (!rig_.IsValid(&why)) throw std::invalid_argument("rig." + why);
   if (!config_.IsValid(&why)) throw std::invalid_argument("render." + why);
-  scene_ = std::make_unique<RayScene>(terrain);
+  scene_ = std::make_unique<RayScene>(terrain_, rover_body);
   state_ = std::make_unique<State>(config_, geometry_.left);
+  state_->rover_sphere_body = BoundingSphereOf(rover_body);
   state_->camera[0] = geometry_.left;
   state_->camera[1] = geometry_.right;
   const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(config_.samples_per_pixel))));
@@ -126,6 +145,17 @@ RenderedView StereoRenderer::TraceCamera(int cam, const Eigen::Isometry3d& T_wor
   sh.sky_horizon_ratio = static_cast<float>(terrain_.config.sky_horizon_ratio);
   sh.jitter_key = HashCombine(HashCombine(config_.seed, StreamId("sun_jitter")), noise_stream);
   sh.smooth_shading = config_.smooth_shading;
+  RoverPose rover;
+  if (scene_->has_rover()) {  // the body the camera is mounted on, at the camera's own time
+    const Eigen::Isometry3d& T_body_cam = cam == 0 ? geometry_.T_body_left : geometry_.T_body_right;
+    const Eigen::Isometry3d T_world_body = T_world_cam * T_body_cam.inverse();
+    const Eigen::Isometry3d T_body_world = T_world_body.inverse();
+    rover.R_body_world = T_body_world.linear().cast<float>();
+    rover.t_body_world = T_body_world.translation().cast<float>();
+    rover.sphere_world.centre = (T_world_body * state_->rover_sphere_body.centre.cast<double>()).cast<float>();
+    rover.sphere_world.radius = state_->rover_sphere_body.radius;
+    sh.rover = &rover;
+  }
   RadianceView traced = TraceView(sh, state_->camera[cam], T_world_cam);
   RenderedView view;
   // The radiance rides in `image` as CV_32F until Expose() turns it into 8-bit counts.

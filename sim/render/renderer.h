@@ -2,6 +2,7 @@
 // Stereo renderer: Embree raytracing of the terrain, sun + sky shading, sensor model, ground truth.
 #include <opencv2/core.hpp>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 #include "sim/render/camera.h"
 #include "sim/render/render_timings.h"
 #include "sim/render/flare.h"
+#include "sim/render/rover_body.h"
 #include "sim/render/shading.h"
 #include "terrain/terrain.h"
 
@@ -97,6 +99,7 @@ struct RenderConfig {
   int soft_shadow_samples = 8;    ///< sun-map rays per vertex when the sun has an angular radius [-]
   SensorConfig sensor;
   FlareConfig flare;              ///< lens flare, veiling glare and bloom near the sun (issue 33)
+  RoverBodyConfig rover;          ///< the rover's own body and its shadow (issue 33)
   uint64_t seed = 42;             ///< noise seed; frame noise derives from (seed, frame, camera)
   /// Smooth normals, sub-grid micro-relief and footprint-limited albedo (issue 12); false =
   /// Embree's facet normals and full albedo detail, the earlier look, kept for A/B benches.
@@ -113,6 +116,7 @@ struct RenderConfig {
     v.Flag("smooth_shading", smooth_shading, "smooth normals, micro-relief and footprint-limited albedo (false: facets)");
     v.Sub("sensor", sensor);
     v.Sub("flare", flare);
+    v.Sub("rover", rover);
   }
   static const terrain::config::EnumNames<ShadowMode>& ShadowModeNames();
   bool IsValid(std::string* why) const;  ///< bounds + spp a square + every section's IsValid
@@ -161,6 +165,10 @@ class StereoRenderer {
   /// Renders with `geometry` (the true rig: per-camera intrinsics and poses) instead of
   /// rig.Geometry(); `rig` keeps the nominal description.
   StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config, RigGeometry geometry);
+  /// As above, with the rover's wheel contacts in the body frame (the path's footprint,
+  /// sim::motion::WheelContactsBody): required when config.rover.shadow is on.
+  StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config, RigGeometry geometry,
+                 const std::array<Eigen::Vector3d, 4>& wheel_contacts_body);
   ~StereoRenderer();
   StereoRenderer(const StereoRenderer&) = delete;
   StereoRenderer& operator=(const StereoRenderer&) = delete;
@@ -202,6 +210,7 @@ class StereoRenderer {
   std::unique_ptr<State> state_;
   RenderedView TraceCamera(int cam, const Eigen::Isometry3d& T_world_cam, const Lighting& lighting,
                            uint64_t noise_stream) const;
+  void Init(const terrain::Mesh& rover_body);
 };
 
 }  // namespace regolith::sim

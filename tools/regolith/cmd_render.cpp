@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sim/motion/terrain_follow.h"
 #include "sim/render/renderer.h"
 #include "slam/common/config_bound.h"
 #include "terrain/terrain.h"
@@ -30,6 +31,7 @@ struct RenderArgs {
   bool ideal_optics = false;
   bool no_horizon = false;
   bool flare = false;
+  bool rover_shadow = false;
   std::string out;
 };
 
@@ -56,6 +58,7 @@ int Run(const RenderArgs& a) {
     config.sensor.vignetting = 0.0;
   }
   config.flare.enabled = a.flare;  // glare, ghosts, the sun's disc and bloom near the sun (flare.h)
+  config.rover.shadow = a.rover_shadow;  // the rover's body on the default path footprint (rover_body.h)
   config.shadows = a.shadows == "map" ? sim::ShadowMode::kSunMap : sim::ShadowMode::kRays;
   if (!config.IsValid(&why)) throw std::invalid_argument(why);
   terrain::TerrainConfig tc = terrain::MakePresetConfig(terrain::ParsePreset(a.preset), a.seed, a.size_m);
@@ -73,7 +76,7 @@ int Run(const RenderArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const terrain::Terrain t = terrain::Generate(tc);
   const sim::StereoRigConfig rig;
-  const sim::StereoRenderer renderer(t, rig, config);
+  const sim::StereoRenderer renderer(t, rig, config, rig.Geometry(), sim::motion::WheelContactsBody(sim::PathConfig{}));
   const auto t1 = std::chrono::steady_clock::now();
   const sim::StereoPair pair =
       renderer.Render(regolith::tools::BodyOnGround(t, a.x, a.y, a.yaw_deg * kDeg), lighting, 0);
@@ -108,6 +111,7 @@ const regolith::tools::CommandRegistrar kRender{
       sub.add_flag("--ideal-optics", a->ideal_optics, "no lens PSF, no vignetting (the sensor before issue 14)");
       sub.add_flag("--no-horizon", a->no_horizon, "no far-field ring, a uniform sky (the world before issue 14's horizon)");
       sub.add_flag("--flare", a->flare, "lens flare, veiling glare, the sun's disc and bloom when the sun is near the view");
+      sub.add_flag("--rover-shadow", a->rover_shadow, "the rover's body, wheels and mast cast their shadow (a low sun behind puts it in view)");
       sub.add_option("--out", a->out, "output folder")->required();
       return [a] { return Run(*a); };
     }};
