@@ -59,7 +59,7 @@ FrameKey StreamKey(const Scenario& scenario) {
   s.name = "frames";
   s.source_file.clear();
   s.lighting = {LightingPass{}};
-  s.path = sim::PathConfig{};
+  if (!s.render.rover.tracks) s.path = sim::PathConfig{};  // with tracks, the whole drive marks the ground
   s.imu = sim::ImuConfig{};
   s.slam = YAML::Node();
   s.expect = YAML::Node();

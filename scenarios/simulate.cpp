@@ -20,6 +20,7 @@
 #include "sim/export/sensor_truth_writer.h"
 #include "sim/export/tum_rgbd_writer.h"
 #include "sim/motion/imu.h"
+#include "scenarios/rover_tracks.h"
 #include "sim/motion/terrain_follow.h"
 #include "sim/motion/trajectory.h"
 #include "sim/render/exposure.h"
@@ -108,6 +109,8 @@ sim::StereoPair FrameSource::Render(int k, int64_t t_ns, bool* dropped) {
   exposure.T_world_body_right = trajectory_.At(capture.right_ns).T_world_body;
   exposure.left = ExposureAround(trajectory_, capture.left_ns, auto_exposure_.exposure_s());
   exposure.right = ExposureAround(trajectory_, capture.right_ns, auto_exposure_.exposure_s());
+  exposure.left.time_s = 1e-9 * static_cast<double>(capture.left_ns);  // the wheel tracks made before it show
+  exposure.right.time_s = 1e-9 * static_cast<double>(capture.right_ns);
   const FrameKey key = cacheable ? FrameKeyOf(stream_key_, k, lighting, exposure) : FrameKey{};
   sim::StereoPair pair;
   std::optional<CachedFrame> cached = cacheable ? cache_->Load(key) : std::nullopt;
@@ -242,7 +245,8 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   time.motion_s = SecondsSince(t0);
 
   t0 = Clock::now();
-  const sim::StereoRenderer renderer(terrain, s.rig, s.render, sensors.true_rig, sim::motion::WheelContactsBody(s.path));
+  const sim::StereoRenderer renderer(terrain, s.rig, s.render, sensors.true_rig, sim::motion::WheelContactsBody(s.path),
+                                     WheelTracksOf(s, trajectory));
   time.scene_s = SecondsSince(t0);
 
   t0 = Clock::now();

@@ -107,8 +107,20 @@ SurfacePoint Surface(const ViewShading& sh, const RayPacket16& rays, const HitPa
   if (far) footprint *= 1.0f + FarFieldWeight(*sh.terrain, s.p) * (1.0f / std::max(cos_e, 0.05f) - 1.0f);
   s.albedo = AlbedoAt(*sh.terrain, hits.semantic[i], hits.rock[i], s.p, footprint);
   const bool ground = far || hits.semantic[i] == static_cast<uint8_t>(terrain::SurfaceId::kGround);
-  if (!ground || sh.terrain->micro_relief.octaves() == 0) return s;
-  const Eigen::Vector2f slope = sh.terrain->micro_relief.Slope(s.p.x(), s.p.y(), footprint);
+  if (!ground) return s;
+  Eigen::Vector2f slope = Eigen::Vector2f::Zero();  // the bump's height gradient (dz/dx, dz/dy)
+  bool bumped = false;
+  if (sh.terrain->micro_relief.octaves() > 0) {
+    slope = sh.terrain->micro_relief.Slope(s.p.x(), s.p.y(), footprint);
+    bumped = true;
+  }
+  TrackPoint track;
+  if (sh.tracks && !far && sh.tracks->At(s.p.x(), s.p.y(), sh.now_s, &track)) {
+    s.albedo *= sh.track_shape.albedo_factor;
+    slope += TrackSlope(sh.track_shape, sh.tracks->width_m(), track, footprint);
+    bumped = true;
+  }
+  if (!bumped) return s;
   const float iz = 1.0f / s.macro.z();  // macro = (-gx, -gy, 1)/k: add the bump's slope to g
   s.n = Eigen::Vector3f(s.macro.x() * iz - slope.x(), s.macro.y() * iz - slope.y(), 1.0f).normalized();
   // A bump may not turn the surface away from the viewer (it would shade as limb brightening).

@@ -53,6 +53,10 @@ struct ViewShading {
   /// Non-null: the scene's rover body casts its shadow; sun rays from hits whose ray meets the
   /// body's bounding sphere are tested against it (RayScene::OccludedByRover16).
   const RoverPose* rover = nullptr;
+  /// Non-null: ground points in a wheel track crossed before now_s shade as the rut (wheel_tracks.h).
+  const WheelTracks* tracks = nullptr;
+  TrackShape track_shape;
+  float now_s = 0.0f;                         ///< sequence time of this view [s]
   /// Smooth normals, micro-relief bump and band-limited albedo (issue 12); false = Embree's
   /// facet normals and full-detail albedo, the look before (kept for A/B benches).
   bool smooth_shading = true;

@@ -36,14 +36,19 @@ StereoRenderer::StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig 
 StereoRenderer::StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config,
                                RigGeometry geometry)
     : terrain_(terrain), rig_(rig), geometry_(geometry), config_(config) {
-  if (config_.rover.shadow)
-    throw std::invalid_argument("render.rover.shadow: true needs the rover's wheel contacts (a scenario's path footprint)");
+  if (config_.rover.shadow || config_.rover.tracks)
+    throw std::invalid_argument(std::string("render.rover.") + (config_.rover.shadow ? "shadow" : "tracks") +
+                                ": true needs the rover's wheel contacts (a scenario's path footprint)");
   Init(terrain::Mesh{});
 }
 
 StereoRenderer::StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config,
-                               RigGeometry geometry, const std::array<Eigen::Vector3d, 4>& wheel_contacts_body)
-    : terrain_(terrain), rig_(rig), geometry_(geometry), config_(config) {
+                               RigGeometry geometry, const std::array<Eigen::Vector3d, 4>& wheel_contacts_body,
+                               std::shared_ptr<const WheelTracks> tracks)
+    : terrain_(terrain), rig_(rig), geometry_(geometry), config_(config), tracks_(std::move(tracks)) {
+  if (config_.rover.tracks && !tracks_)
+    throw std::invalid_argument("render.rover.tracks: true needs the drive's wheel tracks (a scenario's trajectory)");
+  if (!config_.rover.tracks) tracks_.reset();
   terrain::Mesh body;
   if (config_.rover.shadow) {
     const RoverMount mount{wheel_contacts_body, geometry_.T_body_left.translation(), geometry_.T_body_right.translation()};
@@ -124,7 +129,7 @@ RenderedView StereoRenderer::TraceRadiance(const Eigen::Isometry3d& T_world_cam,
 }
 
 RenderedView StereoRenderer::TraceCamera(int cam, const Eigen::Isometry3d& T_world_cam, const Lighting& lighting,
-                                         uint64_t noise_stream) const {
+                                         uint64_t noise_stream, double time_s) const {
   std::string why;
   if (!lighting.IsValid(&why)) throw std::invalid_argument("lighting." + why);
   ShadingHandle h;
@@ -156,6 +161,9 @@ RenderedView StereoRenderer::TraceCamera(int cam, const Eigen::Isometry3d& T_wor
     rover.sphere_world.radius = state_->rover_sphere_body.radius;
     sh.rover = &rover;
   }
+  sh.tracks = tracks_.get();
+  sh.track_shape = config_.rover.Shape();
+  sh.now_s = static_cast<float>(time_s);
   RadianceView traced = TraceView(sh, state_->camera[cam], T_world_cam);
   RenderedView view;
   // The radiance rides in `image` as CV_32F until Expose() turns it into 8-bit counts.
@@ -208,8 +216,8 @@ StereoPair StereoRenderer::Render(const StereoExposure& e, const Lighting& light
   pair.T_world_left = e.T_world_body_left * T_body_left;
   pair.T_world_right = e.T_world_body_right * T_body_right;
   const uint64_t stream = 2 * static_cast<uint64_t>(frame_index);
-  pair.left = TraceCamera(0, pair.T_world_left, lighting, stream);
-  pair.right = TraceCamera(1, pair.T_world_right, lighting, stream + 1);
+  pair.left = TraceCamera(0, pair.T_world_left, lighting, stream, e.left.time_s);
+  pair.right = TraceCamera(1, pair.T_world_right, lighting, stream + 1, e.right.time_s);
   // One exposure for both cameras (stereo heads share it), metered on the left image.
   const SensorModel& sensor = state_->sensor;
   StageWallClock meter_clock;

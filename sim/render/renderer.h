@@ -143,6 +143,7 @@ struct StereoPair {
 /// the start of the exposure, last at its end; empty = the body stands still).
 struct FrameExposure {
   double exposure_s = 0.0;  ///< <= 0: the metered exposure of this very frame (instant auto) [s]
+  double time_s = 0.0;      ///< sequence time at mid-exposure: the wheel tracks crossed before it show [s]
   std::vector<Eigen::Isometry3d> T_world_body_during;
 };
 
@@ -166,9 +167,11 @@ class StereoRenderer {
   /// rig.Geometry(); `rig` keeps the nominal description.
   StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config, RigGeometry geometry);
   /// As above, with the rover's wheel contacts in the body frame (the path's footprint,
-  /// sim::motion::WheelContactsBody): required when config.rover.shadow is on.
+  /// sim::motion::WheelContactsBody): required when config.rover.shadow is on; and its wheel
+  /// tracks over the whole drive: required when config.rover.tracks is on.
   StereoRenderer(const terrain::Terrain& terrain, StereoRigConfig rig, RenderConfig config, RigGeometry geometry,
-                 const std::array<Eigen::Vector3d, 4>& wheel_contacts_body);
+                 const std::array<Eigen::Vector3d, 4>& wheel_contacts_body,
+                 std::shared_ptr<const WheelTracks> tracks = nullptr);
   ~StereoRenderer();
   StereoRenderer(const StereoRenderer&) = delete;
   StereoRenderer& operator=(const StereoRenderer&) = delete;
@@ -209,7 +212,8 @@ class StereoRenderer {
   struct State;  // reflectance, sensor, ray tables, the sun-map cache (renderer.cpp)
   std::unique_ptr<State> state_;
   RenderedView TraceCamera(int cam, const Eigen::Isometry3d& T_world_cam, const Lighting& lighting,
-                           uint64_t noise_stream) const;
+                           uint64_t noise_stream, double time_s = 0.0) const;
+  std::shared_ptr<const WheelTracks> tracks_;
   void Init(const terrain::Mesh& rover_body);
 };
 

@@ -60,7 +60,22 @@ bool RoverBodyConfig::IsValid(std::string* why) const {
     os << "wheel_width_m: " << wheel_width_m << " must be below chassis_length_m (" << chassis_length_m << ")";
     return terrain::Fail(why, os.str());
   }
+  if (!(track_rim_m < 0.5 * wheel_width_m)) {
+    std::ostringstream os;
+    os << "track_rim_m: " << track_rim_m << " must be below half the wheel width (" << 0.5 * wheel_width_m << ")";
+    return terrain::Fail(why, os.str());
+  }
   return true;
+}
+
+TrackShape RoverBodyConfig::Shape() const {
+  TrackShape s;
+  s.depth_m = static_cast<float>(track_depth_m);
+  s.rim_m = static_cast<float>(track_rim_m);
+  s.grouser_m = static_cast<float>(grouser_height_m);
+  s.grouser_spacing_m = static_cast<float>(grouser_spacing_m);
+  s.albedo_factor = static_cast<float>(track_albedo_factor);
+  return s;
 }
 
 terrain::Mesh BuildRoverMesh(const RoverBodyConfig& c, const RoverMount& mount) {

@@ -11,6 +11,7 @@
 #include <array>
 #include <string>
 
+#include "sim/render/wheel_tracks.h"
 #include "terrain/config_fields.h"
 #include "terrain/mesh.h"
 
@@ -27,6 +28,14 @@ struct RoverBodyConfig {
   double wheel_width_m = 0.1;       ///< [m]
   double mast_width_m = 0.05;       ///< square mast section [m]
   double head_size_m = 0.08;        ///< depth and height of the stereo head; its width is the baseline + this [m]
+  /// Wheel tracks (wheel_tracks.h): ruts pressed on the first pass, seen on revisits. The values
+  /// are assumptions for loose soil and MER-class wheels (0.26 m, ~30 grousers), not measurements.
+  bool tracks = false;              ///< the wheels leave ruts where they passed
+  double track_depth_m = 0.01;      ///< rut depth (shading only: depth images keep the heightfield) [m]
+  double track_rim_m = 0.015;       ///< width of the rut's sloped rims [m]
+  double track_albedo_factor = 0.8; ///< albedo of the compacted soil / the undisturbed one's [-]
+  double grouser_spacing_m = 0.03;  ///< distance between grouser marks along the track [m]
+  double grouser_height_m = 0.003;  ///< height of the grouser marks [m]
   template <class V>
   void VisitFields(V& v) {
     using terrain::config::Bound;
@@ -38,7 +47,14 @@ struct RoverBodyConfig {
     v.Num("wheel_width_m", wheel_width_m, "m", Bound::Positive(), "wheel width");
     v.Num("mast_width_m", mast_width_m, "m", Bound::Positive(), "square mast section, from the chassis to the head");
     v.Num("head_size_m", head_size_m, "m", Bound::Positive(), "stereo head depth and height (width: baseline + this)");
+    v.Flag("tracks", tracks, "the wheels press ruts into the ground where they pass, seen on revisits (shading only)");
+    v.Num("track_depth_m", track_depth_m, "m", Bound::Closed(0.0, 0.1), "rut depth (shading only; depth images keep the heightfield)");
+    v.Num("track_rim_m", track_rim_m, "m", Bound::NonNegative(), "width of the rut's sloped rims (< half the wheel width)");
+    v.Num("track_albedo_factor", track_albedo_factor, "-", Bound::Closed(0.1, 2.0), "albedo of the compacted soil / the undisturbed one's");
+    v.Num("grouser_spacing_m", grouser_spacing_m, "m", Bound::Positive(), "distance between grouser marks along the track");
+    v.Num("grouser_height_m", grouser_height_m, "m", Bound::Closed(0.0, 0.05), "height of the grouser marks (0 = none)");
   }
+  TrackShape Shape() const;  ///< the track fields as the shader takes them
   bool IsValid(std::string* why) const;  ///< bounds; the wheel fits under the chassis top
 };
 

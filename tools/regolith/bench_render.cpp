@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/motion/terrain_follow.h"
 #include "sim/render/motion_blur.h"
 #include "sim/render/ray_scene.h"
 #include "sim/render/render_view.h"
@@ -152,6 +153,10 @@ int Run(const BenchArgs& a) {
   const terrain::Terrain no_ring_rocks = terrain::Generate(no_ring_rocks_config);
   const sim::StereoRenderer no_ring_renderer(no_ring, rig, Config(a, sim::ShadowMode::kSunMap));
   const sim::StereoRenderer no_ring_rocks_renderer(no_ring_rocks, rig, Config(a, sim::ShadowMode::kSunMap));
+  sim::RenderConfig rover_config = Config(a, sim::ShadowMode::kSunMap);
+  rover_config.rover.shadow = true;
+  const sim::StereoRenderer rover_renderer(t, rig, rover_config, rig.Geometry(),
+                                           regolith::sim::motion::WheelContactsBody(regolith::sim::PathConfig{}));
   const auto m0 = Clock::now();
   map_renderer.PrepareLighting(sun);
   const double sun_map_s = Seconds(m0, Clock::now());
@@ -160,6 +165,13 @@ int Run(const BenchArgs& a) {
       scene, {&map_renderer, &ray_renderer, &flat_renderer, &no_ring_renderer, &no_ring_rocks_renderer}, sun, poses, &lit);
   const double map_s = tm.renderer_s[0], rays_s = tm.renderer_s[1], flat_s = tm.renderer_s[2],
                no_ring_s = tm.renderer_s[3], no_ring_rocks_s = tm.renderer_s[4];
+  // The rover's shadow costs only where it is in view: a sun low behind the drive (headings
+  // 73° to 350° clockwise from north), timed against the same renderer without the rover.
+  sim::Lighting behind;
+  behind.sun_azimuth_rad = 215.0 * M_PI / 180.0;
+  behind.sun_elevation_rad = 25.0 * M_PI / 180.0;
+  int64_t lit_behind = 0;
+  const Timing tb = TimeInterleaved(scene, {&map_renderer, &rover_renderer}, behind, poses, &lit_behind);
   const double n = a.frames, pixels = 2.0 * rig.width * rig.height * n;
   std::cout << "preset: " << a.preset << "\nframes: " << a.frames << "\nimage: " << rig.width << "x" << rig.height
             << "\nspp: " << a.spp << "\nground_triangles: " << scene.ground_triangles()
@@ -180,6 +192,8 @@ int Run(const BenchArgs& a) {
             << "\nfar_field_vs_none_time_ratio: " << map_s / no_ring_s
             << "\nfar_field_rock_instances: " << t.rocks.size() - no_ring_rocks.rocks.size()
             << "\nfar_field_rocks_vs_no_ring_rocks_time_ratio: " << map_s / no_ring_rocks_s
+            << "\nrover_shadow_ratio_vs_bare_embree: " << tb.bare_s / tb.renderer_s[1]
+            << "\nrover_shadow_vs_none_time_ratio: " << tb.renderer_s[1] / tb.renderer_s[0]
             << "\nmotion_blur_vs_reference_time_ratio: " << MotionBlurTimeRatio(map_renderer, poses[0], false)
             << "\nmotion_blur_distorted_vs_reference_time_ratio: " << MotionBlurTimeRatio(map_renderer, poses[0], true)
             << "\nlit_fraction: " << lit / pixels << "\nalbedo_ns_per_call_1_thread: " << AlbedoNsPerCall(t) << "\n";
