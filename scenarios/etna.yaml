@@ -6,7 +6,7 @@ name: etna
 seed: 42
 terrain: {preset: etna, size_m: 40, resolution_m: 0.02, rocks: {k: 0.08}}
 rig: {width: 688, height: 512, fx: 580, baseline_m: 0.09, mast_m: 1.0, tilt_deg: 20, rate_hz: 10}
-render: {brdf: hapke, spp: 1, rover: {shadow: true}}  # the rover's shadow runs into view when the sun is behind it
+render: {brdf: hapke, spp: 1, rover: {shadow: true, tracks: true}}  # its shadow runs into view under a sun behind; revisits see its tracks
 imu: {rate_hz: 200}            # noise densities default to an ADIS16448-class unit
 sensors: {profile: field}      # a calibrated field rover (docs/field_sensors.md); --sensors ideal for perfect sensors
 path:

@@ -36,19 +36,48 @@ bool WheelTracks::At(float x, float y, float now_s, TrackPoint* point) const {
     const float len = ab.norm();
     const Eigen::Vector2f dir = ab / len;
     const float u_raw = (p - s.a).dot(dir), u = std::clamp(u_raw, 0.0f, len);
+    const float t = s.t_s + (u / len) * (s.t_end_s - s.t_s);  // when the wheel was at the foot point
     const bool strip = u_raw == u;
-    if ((in_strip && !strip) || (strip == in_strip && s.t_s >= best_t)) continue;
+    if (!(t < now_s) || (in_strip && !strip) || (strip == in_strip && t >= best_t)) continue;
     const Eigen::Vector2f d = p - (s.a + u * dir);
     if (d.squaredNorm() > r * r) continue;
     found = true;
     in_strip = strip;
-    best_t = s.t_s;
-    point->t_s = s.t_s;
+    best_t = t;
+    point->t_s = t;
     point->lateral_m = dir.x() * d.y() - dir.y() * d.x();  // + left of the direction of travel
     point->along_m = s.s_m + u;
     point->dir = dir;
   }
   return found;
+}
+
+std::vector<TrackSegment> SimplifyTrack(const std::vector<TrackSample>& samples, float tolerance_m, float max_length_m) {
+  std::vector<TrackSegment> out;
+  float s_m = 0.0f;
+  size_t i = 0;
+  while (i + 1 < samples.size()) {
+    // Extend the chord from sample i to j while every sample between stays within tolerance.
+    size_t j = i + 1;
+    for (size_t next = i + 2; next < samples.size(); ++next) {
+      const Eigen::Vector2f a = samples[i].xy, b = samples[next].xy;
+      const float len = (b - a).norm();
+      if (len > max_length_m) break;
+      bool straight = len > 0.0f;
+      for (size_t k = i + 1; straight && k < next; ++k) {
+        const Eigen::Vector2f ap = samples[k].xy - a;
+        straight = std::abs((b - a).x() * ap.y() - (b - a).y() * ap.x()) / len <= tolerance_m;
+      }
+      if (!straight) break;
+      j = next;
+    }
+    const TrackSample& a = samples[i];
+    const TrackSample& b = samples[j];
+    out.push_back({a.xy, b.xy, a.t_s, b.t_s, s_m});
+    s_m += (b.xy - a.xy).norm();
+    i = j;
+  }
+  return out;
 }
 
 Eigen::Vector2f TrackSlope(const TrackShape& shape, float width_m, const TrackPoint& p, float footprint_m) {

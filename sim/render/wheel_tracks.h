@@ -14,12 +14,25 @@
 
 namespace regolith::sim {
 
-/// One wheel's contact moving from a to b, crossing a at t_s; s_m = the wheel's path length at a.
+/// One wheel's contact moving from a to b, crossing a at t_s and b at t_end_s (linear between);
+/// s_m = the wheel's path length at a.
 struct TrackSegment {
   Eigen::Vector2f a = Eigen::Vector2f::Zero(), b = Eigen::Vector2f::Zero();  ///< world xy [m]
-  float t_s = 0.0f;  ///< sequence time at a [s]
-  float s_m = 0.0f;  ///< path length of this wheel at a [m]
+  float t_s = 0.0f;      ///< sequence time at a [s]
+  float t_end_s = 0.0f;  ///< sequence time at b [s]
+  float s_m = 0.0f;      ///< path length of this wheel at a [m]
 };
+
+/// One wheel's contact at one time.
+struct TrackSample {
+  Eigen::Vector2f xy = Eigen::Vector2f::Zero();  ///< world [m]
+  float t_s = 0.0f;                              ///< [s]
+};
+
+/// One wheel's samples (in time order) as few segments: a chord is extended while every sample it
+/// spans lies within tolerance_m of it and it is at most max_length_m long.
+std::vector<TrackSegment> SimplifyTrack(const std::vector<TrackSample>& samples, float tolerance_m = 0.001f,
+                                        float max_length_m = 0.5f);
 
 /// Where p lies in the earliest track crossed before a time.
 struct TrackPoint {
@@ -33,7 +46,8 @@ class WheelTracks {
  public:
   /// width_m: the wheel's width (the rut's). Segments shorter than 0.1 mm are skipped.
   WheelTracks(std::vector<TrackSegment> segments, float width_m);
-  /// True when (x, y) lies in a track crossed before now_s; the earliest such in *point.
+  /// True when (x, y) lies in a track whose wheel passed its foot point before now_s; the
+  /// earliest such in *point.
   bool At(float x, float y, float now_s, TrackPoint* point) const;
   float width_m() const { return width_m_; }
   size_t segments() const { return segments_.size(); }

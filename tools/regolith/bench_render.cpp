@@ -43,6 +43,25 @@ std::vector<Eigen::Isometry3d> Drive(const terrain::Terrain& t, int frames) {
   return poses;
 }
 
+/// The wheels' tracks along the drive, extended 10 m beyond both ends, stamped at t = -1 s.
+std::shared_ptr<const sim::WheelTracks> DriveTracks(const std::vector<Eigen::Isometry3d>& poses, double wheel_width_m) {
+  std::vector<sim::TrackSegment> segments;
+  const auto contacts = regolith::sim::motion::WheelContactsBody(regolith::sim::PathConfig{});
+  for (const Eigen::Vector3d& c : contacts) {
+    std::vector<sim::TrackSample> samples;
+    for (size_t i = 0; i + 1 < poses.size(); ++i) {
+      Eigen::Vector2f a = (poses[i] * c).head<2>().cast<float>(), b = (poses[i + 1] * c).head<2>().cast<float>();
+      const Eigen::Vector2f dir = (b - a).normalized();
+      if (i == 0) a -= 10.0f * dir;
+      if (i + 2 == poses.size()) b += 10.0f * dir;
+      for (int k = 0; k < 100; ++k) samples.push_back({a + (b - a) * (k / 100.0f), -1.0f});  // as 20 ms samples
+    }
+    const std::vector<sim::TrackSegment> s = sim::SimplifyTrack(samples);
+    segments.insert(segments.end(), s.begin(), s.end());
+  }
+  return std::make_shared<const sim::WheelTracks>(std::move(segments), static_cast<float>(wheel_width_m));
+}
+
 sim::RenderConfig Config(const BenchArgs& a, sim::ShadowMode mode, bool smooth = true) {
   sim::RenderConfig config;
   config.smooth_shading = smooth;
@@ -157,6 +176,13 @@ int Run(const BenchArgs& a) {
   rover_config.rover.shadow = true;
   const sim::StereoRenderer rover_renderer(t, rig, rover_config, rig.Geometry(),
                                            regolith::sim::motion::WheelContactsBody(regolith::sim::PathConfig{}));
+  // Wheel tracks in view on every frame (the worst case): the four wheels' contacts along the
+  // drive's own line, stamped before the first frame, so the cameras look along the ruts.
+  sim::RenderConfig tracks_config = Config(a, sim::ShadowMode::kSunMap);
+  tracks_config.rover.tracks = true;
+  const sim::StereoRenderer tracks_renderer(t, rig, tracks_config, rig.Geometry(),
+                                            regolith::sim::motion::WheelContactsBody(regolith::sim::PathConfig{}),
+                                            DriveTracks(poses, tracks_config.rover.wheel_width_m));
   const auto m0 = Clock::now();
   map_renderer.PrepareLighting(sun);
   const double sun_map_s = Seconds(m0, Clock::now());
@@ -171,7 +197,8 @@ int Run(const BenchArgs& a) {
   behind.sun_azimuth_rad = 215.0 * M_PI / 180.0;
   behind.sun_elevation_rad = 25.0 * M_PI / 180.0;
   int64_t lit_behind = 0;
-  const Timing tb = TimeInterleaved(scene, {&map_renderer, &rover_renderer}, behind, poses, &lit_behind);
+  const Timing tb =
+      TimeInterleaved(scene, {&map_renderer, &rover_renderer, &tracks_renderer}, behind, poses, &lit_behind);
   const double n = a.frames, pixels = 2.0 * rig.width * rig.height * n;
   std::cout << "preset: " << a.preset << "\nframes: " << a.frames << "\nimage: " << rig.width << "x" << rig.height
             << "\nspp: " << a.spp << "\nground_triangles: " << scene.ground_triangles()
@@ -194,6 +221,7 @@ int Run(const BenchArgs& a) {
             << "\nfar_field_rocks_vs_no_ring_rocks_time_ratio: " << map_s / no_ring_rocks_s
             << "\nrover_shadow_ratio_vs_bare_embree: " << tb.bare_s / tb.renderer_s[1]
             << "\nrover_shadow_vs_none_time_ratio: " << tb.renderer_s[1] / tb.renderer_s[0]
+            << "\nwheel_tracks_vs_none_time_ratio: " << tb.renderer_s[2] / tb.renderer_s[0]
             << "\nmotion_blur_vs_reference_time_ratio: " << MotionBlurTimeRatio(map_renderer, poses[0], false)
             << "\nmotion_blur_distorted_vs_reference_time_ratio: " << MotionBlurTimeRatio(map_renderer, poses[0], true)
             << "\nlit_fraction: " << lit / pixels << "\nalbedo_ns_per_call_1_thread: " << AlbedoNsPerCall(t) << "\n";

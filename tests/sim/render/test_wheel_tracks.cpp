@@ -14,26 +14,44 @@
 namespace regolith::sim {
 namespace {
 
-/// A wheel driving east along y = y0 from x = 0 to 4 m at 0.2 m/s from t0, in 1 cm steps.
+/// A wheel driving east along y = y0 from x = 0 to 4 m at 0.2 m/s from t0, sampled every 1 cm
+/// and simplified (SimplifyTrack: 0.5 m chords on a straight line).
 std::vector<TrackSegment> DriveEast(float y0, float t0_s) {
-  std::vector<TrackSegment> s;
-  for (int k = 0; k < 400; ++k) {
-    const float x = 0.01f * k;
-    s.push_back({Eigen::Vector2f(x, y0), Eigen::Vector2f(x + 0.01f, y0), t0_s + x / 0.2f, x});
+  std::vector<TrackSample> samples;
+  for (int k = 0; k <= 400; ++k) samples.push_back({Eigen::Vector2f(0.01f * k, y0), t0_s + 0.01f * k / 0.2f});
+  return SimplifyTrack(samples);
+}
+
+TEST(WheelTracks, SimplifyKeepsTheEndsTimesAndLengthAndFollowsABend) {
+  const std::vector<TrackSegment> line = DriveEast(0.0f, 2.0f);
+  ASSERT_EQ(line.size(), 8u) << "4 m in chords of at most 0.5 m";
+  EXPECT_FLOAT_EQ(line.front().t_s, 2.0f);
+  EXPECT_NEAR(line.back().t_end_s, 22.0f, 1e-4f);
+  EXPECT_NEAR(line.back().s_m + (line.back().b - line.back().a).norm(), 4.0f, 1e-4f);
+  for (size_t i = 1; i < line.size(); ++i) EXPECT_EQ(line[i].a, line[i - 1].b) << "a chain";
+  std::vector<TrackSample> arc;  // a quarter circle of radius 1 m in 1 cm steps
+  for (int k = 0; k <= 157; ++k) arc.push_back({Eigen::Vector2f(std::cos(0.01f * k), std::sin(0.01f * k)), 0.1f * k});
+  const std::vector<TrackSegment> bend = SimplifyTrack(arc, 0.001f);
+  EXPECT_GT(bend.size(), 10u) << "a bend needs many chords at 1 mm";
+  EXPECT_LT(bend.size(), 30u) << "but far fewer than samples";
+  for (const TrackSegment& s : bend) {
+    const Eigen::Vector2f mid = 0.5f * (s.a + s.b);
+    EXPECT_LT(1.0f - mid.norm(), 0.0011f) << "chord sagitta within the tolerance";
   }
-  return s;
 }
 
 TEST(WheelTracks, AStripOfTheWheelWidthThereOnlyAfterTheWheelPassed) {
   const WheelTracks tracks(DriveEast(0.0f, 0.0f), 0.1f);
   TrackPoint p;
   ASSERT_TRUE(tracks.At(1.0f, 0.04f, 100.0f, &p));
-  EXPECT_NEAR(p.t_s, 5.0f, 0.051f) << "the wheel crossed x = 1 m at 5 s";
+  EXPECT_NEAR(p.t_s, 5.0f, 1e-4f) << "the wheel crossed x = 1 m at 5 s (in time along the chord)";
   EXPECT_NEAR(p.lateral_m, 0.04f, 1e-5f) << "+ to the left of the direction of travel (east: north)";
   EXPECT_NEAR(p.along_m, 1.0f, 1e-4f);
   EXPECT_NEAR(p.dir.x(), 1.0f, 1e-6f);
   ASSERT_TRUE(tracks.At(1.0f, -0.03f, 100.0f, &p));
   EXPECT_NEAR(p.lateral_m, -0.03f, 1e-5f);
+  ASSERT_TRUE(tracks.At(1.02f, 0.04f, 100.0f, &p));
+  EXPECT_NEAR(p.t_s, 5.1f, 1e-4f) << "the time at the foot point, not at the previous chord's round end";
   EXPECT_FALSE(tracks.At(1.0f, 0.06f, 100.0f, &p)) << "beyond half the wheel width";
   EXPECT_FALSE(tracks.At(1.0f, 0.0f, 4.7f, &p)) << "before the wheel got there (its contact 6 cm short)";
   EXPECT_TRUE(tracks.At(1.0f, 0.0f, 5.1f, &p));
@@ -48,10 +66,10 @@ TEST(WheelTracks, TheFirstPassMakesTheRut) {
   const WheelTracks tracks(both, 0.1f);
   TrackPoint p;
   ASSERT_TRUE(tracks.At(2.0f, 0.01f, 1000.0f, &p));
-  EXPECT_NEAR(p.t_s, 10.0f, 0.051f) << "the earliest pass counts";
+  EXPECT_NEAR(p.t_s, 10.0f, 1e-4f) << "the earliest pass counts";
   EXPECT_NEAR(p.lateral_m, 0.01f, 1e-5f) << "and its geometry";
   ASSERT_TRUE(tracks.At(2.0f, 0.065f, 1000.0f, &p)) << "only the second pass covers y = 0.065";
-  EXPECT_NEAR(p.t_s, 310.0f, 0.051f);
+  EXPECT_NEAR(p.t_s, 310.0f, 1e-3f);
 }
 
 TEST(WheelTracks, RimsSlopeByDepthOverRimAndGrousersFadeWithTheFootprint) {
@@ -86,7 +104,7 @@ std::shared_ptr<const WheelTracks> TrackThroughOrigin(float t_s) {
   std::vector<TrackSegment> s;
   for (int k = 0; k < 200; ++k) {
     const float y = -1.0f + 0.01f * k;
-    s.push_back({Eigen::Vector2f(0.0f, y), Eigen::Vector2f(0.0f, y + 0.01f), t_s, 0.01f * k});
+    s.push_back({Eigen::Vector2f(0.0f, y), Eigen::Vector2f(0.0f, y + 0.01f), t_s, t_s, 0.01f * k});
   }
   return std::make_shared<const WheelTracks>(s, 0.1f);
 }
