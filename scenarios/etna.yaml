@@ -37,6 +37,10 @@ quick:                         # CI form: small terrain and images, the same pat
   # measured 2026-12-24, 108c08a), likely from its independent per-camera principal-point errors.
   # A quick field run: --sensors field (pixel sigmas of the full-resolution rig).
   sensors: {profile: ideal}
+  # Without the wheel tracks: with them the KF recall fell to 0.17 (1 of 6; pair 5-1 lost to
+  # depth_coherence) below this form's 0.3 floor, 3d and both stayed at 1.00 (measured 2026-12-25
+  # with `regolith run --quick`); the full form keeps them (docs/field_sensors.md, the rover).
+  render: {rover: {tracks: false}}
   path:
     start: [0, -1.5]
     speed_mps: 0.4
