@@ -59,7 +59,8 @@ FrameKey StreamKey(const Scenario& scenario) {
   s.name = "frames";
   s.source_file.clear();
   s.lighting = {LightingPass{}};
-  if (!s.render.rover.tracks) s.path = sim::PathConfig{};  // with tracks, the whole drive marks the ground
+  // The rover's body stands on the path's footprint, and with tracks the whole drive marks the ground.
+  if (!s.render.rover.tracks && !s.render.rover.shadow) s.path = sim::PathConfig{};
   s.imu = sim::ImuConfig{};
   s.slam = YAML::Node();
   s.expect = YAML::Node();

@@ -82,7 +82,9 @@ TEST(FaultInjector, DropsExactlyTheListedFramesAndARateIsSeeded) {
     const bool da = a.Drop(k, t);
     EXPECT_EQ(da, b.Drop(k, t)) << "same seed, same drops (frame " << k << ")";
     differ += da != c.Drop(k, t);
-    if (t < 10.0) EXPECT_FALSE(da) << "frame " << k << " is before from_s";
+    if (t < 10.0) {
+      EXPECT_FALSE(da) << "frame " << k << " is before from_s";
+    }
     n += da;
   }
   EXPECT_NEAR(n / 1000.0, 0.2, 0.04) << "drop rate over the 1000 frames of the window";
