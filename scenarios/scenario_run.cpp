@@ -5,8 +5,6 @@
 #include "scenarios/adapter.h"
 #include "scenarios/simulate.h"
 #include "sim/motion/imu.h"
-#include "scenarios/rover_tracks.h"
-#include "sim/motion/terrain_follow.h"
 #include "sim/motion/trajectory.h"
 #include "sim/render/renderer.h"
 #include "slam/common/stopwatch.h"
@@ -84,8 +82,8 @@ ScenarioRunResult RunScenario(const Scenario& s, const SlamSettings& settings,
   std::vector<sim::ImuMeasurement> imu = sim::SimulateImu(trajectory, s.imu, s.seed, sensors.imu);
   while (!imu.empty() && imu.back().t_ns > end_ns) imu.pop_back();
   run.timings.imu_s = SecondsSince(t_imu);
-  const sim::StereoRenderer renderer(terrain, s.rig, s.render, sensors.true_rig, sim::motion::WheelContactsBody(s.path),
-                                     WheelTracksOf(s, trajectory));
+  const std::unique_ptr<sim::StereoRenderer> renderer_of = ScenarioRenderer(s, terrain, trajectory, sensors);
+  const sim::StereoRenderer& renderer = *renderer_of;
   FrameSource frame_source(s, trajectory, renderer, frame_cache);
   imu = frame_source.FilterImu(imu);  // the scenario's imu_gap faults, as `regolith simulate` writes them
   const slam::io::StereoRectifier rectifier = ToRectifier(s.rig);

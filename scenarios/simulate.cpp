@@ -72,6 +72,12 @@ sim::SensorTruth ScenarioSensorTruth(const Scenario& scenario) {
   return sim::DrawSensorTruth(scenario.sensors, scenario.rig, scenario.seed);
 }
 
+std::unique_ptr<sim::StereoRenderer> ScenarioRenderer(const Scenario& s, const terrain::Terrain& terrain,
+                                                      const sim::Trajectory& trajectory, const sim::SensorTruth& sensors) {
+  return std::make_unique<sim::StereoRenderer>(terrain, s.rig, s.render, sensors.true_rig,
+                                               sim::motion::WheelContactsBody(s.path), WheelTracksOf(s, trajectory));
+}
+
 sim::PathConfig ScenarioPath(const Scenario& scenario) {
   sim::PathConfig path = scenario.path;
   path.vibration.seed = scenario.seed;  // the ride vibration's phases come from the scenario seed
@@ -245,8 +251,8 @@ SimulateResult SimulateToDataset(const Scenario& s, const std::string& out_dir,
   time.motion_s = SecondsSince(t0);
 
   t0 = Clock::now();
-  const sim::StereoRenderer renderer(terrain, s.rig, s.render, sensors.true_rig, sim::motion::WheelContactsBody(s.path),
-                                     WheelTracksOf(s, trajectory));
+  const std::unique_ptr<sim::StereoRenderer> renderer_of = ScenarioRenderer(s, terrain, trajectory, sensors);
+  const sim::StereoRenderer& renderer = *renderer_of;
   time.scene_s = SecondsSince(t0);
 
   t0 = Clock::now();

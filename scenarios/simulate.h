@@ -4,6 +4,7 @@
 // (EuRoC/ASL, KITTI, TUM, depth EXR, frame overlap, scenario.yaml with the values in effect).
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,12 @@ sim::PathConfig ScenarioPath(const Scenario& scenario);
 /// The scenario's sensor errors (`sensors:`), drawn from its seed: the true rig that renders, the
 /// IMU's errors, the time errors. The nominal rig is `scenario.rig`, what every consumer is given.
 sim::SensorTruth ScenarioSensorTruth(const Scenario& scenario);
+
+/// The renderer of a scenario: its terrain seen through the true rig, with the rover's body on
+/// the path's footprint and the drive's wheel tracks (render.rover). The one construction that
+/// `regolith simulate`, `regolith run` and the benches share.
+std::unique_ptr<sim::StereoRenderer> ScenarioRenderer(const Scenario& scenario, const terrain::Terrain& terrain,
+                                                      const sim::Trajectory& trajectory, const sim::SensorTruth& sensors);
 
 /// Renders a scenario's camera frames in order, as the camera would: auto exposure settled on
 /// the first frame and updated frame to frame, each frame integrated over its exposure (motion

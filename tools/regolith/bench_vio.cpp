@@ -124,7 +124,8 @@ int Run(const VioBenchArgs& a) {
   const int frames = std::min(a.frames, sc::FrameCount(s, trajectory.duration_s(), 0));
   const regolith::sim::SensorTruth sensors = sc::ScenarioSensorTruth(s);  // the scenario's `sensors:` errors
   const std::vector<regolith::sim::ImuMeasurement> imu = regolith::sim::SimulateImu(trajectory, s.imu, s.seed, sensors.imu);
-  const regolith::sim::StereoRenderer renderer(terrain, s.rig, s.render, sensors.true_rig);
+  const std::unique_ptr<regolith::sim::StereoRenderer> renderer_of = sc::ScenarioRenderer(s, terrain, trajectory, sensors);
+  const regolith::sim::StereoRenderer& renderer = *renderer_of;
   sc::FrameSource source(s, trajectory, renderer);
   const slam::io::StereoRectifier rectifier = sc::ToRectifier(s.rig);
   std::vector<slam::StereoFrame> stereo;

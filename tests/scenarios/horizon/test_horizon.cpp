@@ -8,8 +8,10 @@
 #include <cmath>
 #include <string>
 
+#include "scenarios/rover_tracks.h"
 #include "scenarios/scenario_yaml.h"
 #include "scenarios/simulate.h"
+#include "sim/motion/terrain_follow.h"
 #include "sim/motion/trajectory.h"
 #include "sim/render/renderer.h"
 #include "terrain/terrain.h"
@@ -52,7 +54,9 @@ TEST_P(Horizon, NoViewAlongThePathShowsTheEdgeOfTheWorld) {
   const Scenario s = LoadScenario(std::string(REGOLITH_SOURCE_DIR) + "/scenarios/" + c.scenario + ".yaml", {c.quick});
   const terrain::Terrain terrain = terrain::Generate(s.terrain);
   const sim::Trajectory trajectory(ScenarioPath(s), terrain.height);
-  const sim::StereoRenderer renderer(terrain, s.rig, s.render);
+  // The nominal rig (no calibration error), with the scenario's rover (render.rover) on its footprint.
+  const sim::StereoRenderer renderer(terrain, s.rig, s.render, s.rig.Geometry(), sim::motion::WheelContactsBody(s.path),
+                                     WheelTracksOf(s, trajectory));
   const sim::PinholeCamera cam = s.rig.Camera();
   for (int k = 0; k < kPoses; ++k) {
     const int64_t t_ns = trajectory.duration_ns() * k / (kPoses - 1);
