@@ -151,4 +151,21 @@ TEST(CliErrors, ImuSlowerThanTheCameraIsRejected) {
   std::remove(file.c_str());
 }
 
+TEST(CliErrors, ARoverBodyThatCannotBeBuiltIsRejectedWithItsLine) {
+  const std::string file = TmpOut("bad_rover") + ".yaml";
+  for (const auto& [rover, message] :
+       {std::pair<std::string, std::string>{"{shadow: true, wheel_width_m: 0.9}",
+                                            ":3: render.rover.wheel_width_m: 0.9 must be below chassis_length_m (0.7)"},
+        {"{tracks: true, track_rim_m: 0.06}", ":3: render.rover.track_rim_m: 0.06 must be below half the wheel width (0.05)"},
+        {"{shadow: true, mast_width_m: -0.1}", ":3: render.rover.mast_width_m: -0.1"}}) {
+    FILE* f = std::fopen(file.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs(("name: bad_rover\nterrain: {preset: etna, size_m: 6, resolution_m: 0.1}\nrender: {rover: " + rover +
+                "}\npath: {segments: [{line: {to: [1, 0]}}]}\n").c_str(), f);
+    std::fclose(f);
+    ExpectOneLineError("simulate " + file + " --out " + TmpOut("bad_rover_out"), file + message);
+  }
+  std::remove(file.c_str());
+}
+
 }  // namespace
