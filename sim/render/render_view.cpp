@@ -156,6 +156,13 @@ void SetLane(const Eigen::Vector3f& o, const Eigen::Vector3f& d, int i, RayPacke
   rays->valid[i] = -1;
 }
 
+/// The direction of lane i's sun ray: towards the sun, jittered over its disc for soft shadows.
+Eigen::Vector3f SunRayDirection(const ViewShading& sh, const PacketPixels& px, int i, int sample) {
+  if (!(sh.sun_radius_rad > 0.0f)) return sh.sun_dir;
+  const uint64_t h = HashCombine(sh.jitter_key, (static_cast<uint64_t>(px.v[i]) << 32 | px.u[i]) * 64 + sample);
+  return JitterSunDirection(sh.sun_dir, sh.sun_radius_rad, UnitFloat(h), UnitFloat(h << 24));
+}
+
 /// Shades one packet of hits: BRDF · sun visibility + sky ambient. Ground visibility comes from
 /// the sun map when there is one; everything else casts one (jittered) shadow ray. With a rover,
 /// a sun ray that passes near its body is also tested against the body, in the body's frame.
@@ -192,11 +199,7 @@ void ShadePacket(const ViewShading& sh, const RayPacket16& rays, const HitPacket
                              : sh.sun_map->AtFarField(hits.far_prim[i], hits.far_u[i], hits.far_v[i]);
       if (!sh.rover) continue;
     }
-    Eigen::Vector3f ld = l;
-    if (sh.sun_radius_rad > 0.0f) {
-      const uint64_t h = HashCombine(sh.jitter_key, (static_cast<uint64_t>(px.v[i]) << 32 | px.u[i]) * 64 + sample);
-      ld = JitterSunDirection(l, sh.sun_radius_rad, UnitFloat(h), UnitFloat(h << 24));
-    }
+    const Eigen::Vector3f ld = SunRayDirection(sh, px, i, sample);
     const Eigen::Vector3f ng(hits.nx[i], hits.ny[i], hits.nz[i]);
     const Eigen::Vector3f o = s.p + 1e-3f * ng;  // 1 mm off the facet against self-intersection
     if (sh.rover && RayMeetsSphere(o, ld, sh.rover->sphere_world)) {
