@@ -13,19 +13,14 @@ std::shared_ptr<const sim::WheelTracks> WheelTracksOf(const Scenario& s, const s
   const std::array<Eigen::Vector3d, 4> contacts = sim::motion::WheelContactsBody(s.path);
   const int64_t step_ns = static_cast<int64_t>(std::llround(kTrackStepS * 1e9));
   const int64_t end_ns = trajectory.duration_ns();
-  std::array<std::vector<sim::TrackSample>, 4> samples;
+  std::vector<std::vector<sim::TrackSample>> samples(contacts.size());
   for (int64_t t_ns = 0;; t_ns = std::min(t_ns + step_ns, end_ns)) {
     const Eigen::Isometry3d T_world_body = trajectory.At(t_ns).T_world_body;
     const float t_s = static_cast<float>(1e-9 * static_cast<double>(t_ns));
     for (int w = 0; w < 4; ++w) samples[w].push_back({(T_world_body * contacts[w]).head<2>().cast<float>(), t_s});
     if (t_ns >= end_ns) break;
   }
-  std::vector<sim::TrackSegment> segments;
-  for (const std::vector<sim::TrackSample>& wheel : samples) {
-    const std::vector<sim::TrackSegment> s = sim::SimplifyTrack(wheel);
-    segments.insert(segments.end(), s.begin(), s.end());
-  }
-  return std::make_shared<const sim::WheelTracks>(std::move(segments), static_cast<float>(s.render.rover.wheel_width_m));
+  return sim::TracksOfWheels(samples, static_cast<float>(s.render.rover.wheel_width_m));
 }
 
 }  // namespace regolith::scenarios

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "scenarios/adapter.h"
+#include "scenarios/rover_tracks.h"
 #include "scenarios/scenario_yaml.h"
 #include "sim/export/depth_exr.h"
 #include "sim/export/euroc_writer.h"
@@ -20,7 +21,6 @@
 #include "sim/export/sensor_truth_writer.h"
 #include "sim/export/tum_rgbd_writer.h"
 #include "sim/motion/imu.h"
-#include "scenarios/rover_tracks.h"
 #include "sim/motion/terrain_follow.h"
 #include "sim/motion/trajectory.h"
 #include "sim/render/exposure.h"

@@ -175,7 +175,7 @@ void ShadePacket(const ViewShading& sh, const RayPacket16& rays, const HitPacket
   const Eigen::Vector3f& l = sh.sun_dir;
   for (int i = 0; i < kPacketSize; ++i) {
     ClearLane(l, i, &shadow);
-    ClearLane(l, i, &rover);
+    if (sh.rover) ClearLane(l, i, &rover);  // read only when a lane was set (any_rover)
     direct[i] = visibility[i] = radiance[i] = 0.0f;
     if (!px.valid[i]) continue;
     if (hits.semantic[i] == 0) {

@@ -143,8 +143,8 @@ struct StereoPair {
 /// the start of the exposure, last at its end; empty = the body stands still).
 struct FrameExposure {
   double exposure_s = 0.0;  ///< <= 0: the metered exposure of this very frame (instant auto) [s]
-  double time_s = 0.0;      ///< sequence time at mid-exposure: the wheel tracks crossed before it show [s]
   std::vector<Eigen::Isometry3d> T_world_body_during;
+  double time_s = 0.0;      ///< sequence time at mid-exposure: the wheel tracks crossed before it show [s]
 };
 
 /// What each camera of a pair sees: the body pose at its own mid-exposure and the poses over its

@@ -3,15 +3,19 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace regolith::sim {
 
 WheelTracks::WheelTracks(std::vector<TrackSegment> segments, float width_m) : width_m_(width_m) {
-  for (const TrackSegment& s : segments)
-    if ((s.b - s.a).squaredNorm() > 1e-8f) segments_.push_back(s);
+  for (const TrackSegment& s : segments) {
+    const Eigen::Vector2f ab = s.b - s.a;
+    const float len = ab.norm();
+    if (ab.squaredNorm() > 1e-8f) chords_.push_back({s, ab / len, len});
+  }
   const float r = 0.5f * width_m_;
-  for (uint32_t i = 0; i < segments_.size(); ++i) {
-    const TrackSegment& s = segments_[i];
+  for (uint32_t i = 0; i < chords_.size(); ++i) {
+    const TrackSegment& s = chords_[i].s;
     const Eigen::Vector2f lo = s.a.cwiseMin(s.b).array() - r, hi = s.a.cwiseMax(s.b).array() + r;
     const int64_t x0 = static_cast<int64_t>(std::floor(lo.x() / kCell)), x1 = static_cast<int64_t>(std::floor(hi.x() / kCell));
     const int64_t y0 = static_cast<int64_t>(std::floor(lo.y() / kCell)), y1 = static_cast<int64_t>(std::floor(hi.y() / kCell));
@@ -30,11 +34,10 @@ bool WheelTracks::At(float x, float y, float now_s, TrackPoint* point) const {
   bool found = false, in_strip = false;
   float best_t = std::numeric_limits<float>::infinity();
   for (const uint32_t i : it->second) {
-    const TrackSegment& s = segments_[i];
+    const TrackSegment& s = chords_[i].s;
     if (!(s.t_s < now_s)) continue;
-    const Eigen::Vector2f ab = s.b - s.a;
-    const float len = ab.norm();
-    const Eigen::Vector2f dir = ab / len;
+    const Eigen::Vector2f& dir = chords_[i].dir;
+    const float len = chords_[i].len;
     const float u_raw = (p - s.a).dot(dir), u = std::clamp(u_raw, 0.0f, len);
     const float t = s.t_s + (u / len) * (s.t_end_s - s.t_s);  // when the wheel was at the foot point
     const bool strip = u_raw == u;
@@ -78,6 +81,15 @@ std::vector<TrackSegment> SimplifyTrack(const std::vector<TrackSample>& samples,
     i = j;
   }
   return out;
+}
+
+std::shared_ptr<const WheelTracks> TracksOfWheels(const std::vector<std::vector<TrackSample>>& wheels, float width_m) {
+  std::vector<TrackSegment> segments;
+  for (const std::vector<TrackSample>& wheel : wheels) {
+    const std::vector<TrackSegment> chords = SimplifyTrack(wheel);
+    segments.insert(segments.end(), chords.begin(), chords.end());
+  }
+  return std::make_shared<const WheelTracks>(std::move(segments), width_m);
 }
 
 Eigen::Vector2f TrackSlope(const TrackShape& shape, float width_m, const TrackPoint& p, float footprint_m) {

@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <memory>
 #include <unordered_map>
 #include <vector>
 
@@ -50,15 +51,22 @@ class WheelTracks {
   /// earliest such in *point.
   bool At(float x, float y, float now_s, TrackPoint* point) const;
   float width_m() const { return width_m_; }
-  size_t segments() const { return segments_.size(); }
 
  private:
   static constexpr float kCell = 0.25f;  // hash grid cell side [m]
-  std::vector<TrackSegment> segments_;
+  struct Chord {
+    TrackSegment s;
+    Eigen::Vector2f dir;  // unit, a -> b
+    float len;            // |b - a| [m]
+  };
+  std::vector<Chord> chords_;
   float width_m_;
   std::unordered_map<uint64_t, std::vector<uint32_t>> cells_;  // cell key -> segment indices
   static uint64_t Key(int64_t ix, int64_t iy) { return (static_cast<uint64_t>(ix) << 32) ^ static_cast<uint32_t>(iy); }
 };
+
+/// The tracks of several wheels, each given as its samples in time order (SimplifyTrack each).
+std::shared_ptr<const WheelTracks> TracksOfWheels(const std::vector<std::vector<TrackSample>>& wheels, float width_m);
 
 /// The shading a track gives, from the rut's profile: across the track a flat bottom depth_m
 /// deep whose rims rise over rim_m to the surface, along it grouser marks of height grouser_m

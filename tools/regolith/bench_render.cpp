@@ -45,10 +45,9 @@ std::vector<Eigen::Isometry3d> Drive(const terrain::Terrain& t, int frames) {
 
 /// The wheels' tracks along the drive, extended 10 m beyond both ends, stamped at t = -1 s.
 std::shared_ptr<const sim::WheelTracks> DriveTracks(const std::vector<Eigen::Isometry3d>& poses, double wheel_width_m) {
-  std::vector<sim::TrackSegment> segments;
-  const auto contacts = regolith::sim::motion::WheelContactsBody(regolith::sim::PathConfig{});
-  for (const Eigen::Vector3d& c : contacts) {
-    std::vector<sim::TrackSample> samples;
+  std::vector<std::vector<sim::TrackSample>> wheels;
+  for (const Eigen::Vector3d& c : regolith::sim::motion::WheelContactsBody(regolith::sim::PathConfig{})) {
+    std::vector<sim::TrackSample>& samples = wheels.emplace_back();
     for (size_t i = 0; i + 1 < poses.size(); ++i) {
       Eigen::Vector2f a = (poses[i] * c).head<2>().cast<float>(), b = (poses[i + 1] * c).head<2>().cast<float>();
       const Eigen::Vector2f dir = (b - a).normalized();
@@ -56,10 +55,8 @@ std::shared_ptr<const sim::WheelTracks> DriveTracks(const std::vector<Eigen::Iso
       if (i + 2 == poses.size()) b += 10.0f * dir;
       for (int k = 0; k < 100; ++k) samples.push_back({a + (b - a) * (k / 100.0f), -1.0f});  // as 20 ms samples
     }
-    const std::vector<sim::TrackSegment> s = sim::SimplifyTrack(samples);
-    segments.insert(segments.end(), s.begin(), s.end());
   }
-  return std::make_shared<const sim::WheelTracks>(std::move(segments), static_cast<float>(wheel_width_m));
+  return sim::TracksOfWheels(wheels, static_cast<float>(wheel_width_m));
 }
 
 sim::RenderConfig Config(const BenchArgs& a, sim::ShadowMode mode, bool smooth = true) {
