@@ -93,6 +93,7 @@ void ExtractKeyframeFeatures(const cv::Mat& left, const cv::Mat& disparity_px,
   }
   kf->image_scale = config.image_scale;
   kf->K = calib.K;
+  kf->baseline_m = calib.baseline_m;
   if (config.image_scale < 1.0)
     cv::resize(left, kf->image, cv::Size(), config.image_scale, config.image_scale, cv::INTER_AREA);
   else

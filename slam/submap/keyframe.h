@@ -59,6 +59,8 @@ struct Keyframe {
   std::vector<cv::KeyPoint> keypoints;  ///< full-resolution pixel coordinates
   cv::Mat descriptors;            ///< CV_8U, one 256-bit (32-byte) ORB row per keypoint
   std::vector<std::optional<Eigen::Vector3d>> p_cam;  ///< 3D point per keypoint [m], if depth
+  /// Stereo baseline of the disparities p_cam came from [m]; 0 = unknown (depths taken as exact).
+  double baseline_m = 0.0;
   int NumWithDepth() const;
 };
 

@@ -11,7 +11,13 @@ namespace {
 
 // Reprojection residual of a k0 point in k1 under the pose T0 ⊞ ξ, ξ = [φ; ρ]:
 //
-//     p₁ = R₀ (Exp(φ) X₀ + ρ) + t₀,     r = (π_K(p₁) − u₁) / σ.
+//     p₁ = R₀ (Exp(φ) X₀ + ρ) + t₀,     r = W (π_K(p₁) − u₁),   WᵀW = Σ_u⁻¹,
+//
+// Σ_u = σ_px² I + J Σ_X Jᵀ: the feature's pixel noise in k1 plus the stereo error of X₀ (its
+// depth σ_z = c·z² along the ray, and its own pixel σ across it, c = σ_d/(f·b)) carried into
+// k1's image by J = ∂π/∂p₁ · R₀, taken at T0 (the weight does not change during the solve).
+// Without it the far points, whose depth is the least certain, weigh as much as the near ones
+// and the covariance is over-confident.
 //
 // The chart T0 ⊞ ξ = T0 · (Exp(φ), ρ) agrees with the right perturbation T0·Exp(ξ) of se3.h to
 // first order (J_l(φ)ρ = ρ + O(|φ||ρ|)), so the covariance of ξ taken at ξ = 0 is the se3.h
@@ -21,7 +27,7 @@ struct ReprojectionResidual {
   Eigen::Vector3d t0, X0;
   Eigen::Vector2d uv;
   Eigen::Matrix3d K;
-  double sigma;
+  Eigen::Matrix2d W;  ///< square-root information of the pixel residual [1/px]
   template <class T>
   bool operator()(const T* xi, T* residual) const {
     const T X[3] = {T(X0.x()), T(X0.y()), T(X0.z())};
@@ -31,8 +37,10 @@ struct ReprojectionResidual {
     T p[3];
     for (int r = 0; r < 3; ++r) p[r] = T(R0(r, 0)) * q[0] + T(R0(r, 1)) * q[1] + T(R0(r, 2)) * q[2] + T(t0(r));
     if (p[2] <= T(1e-6)) p[2] = T(1e-6);  // behind the camera: a large, finite residual
-    residual[0] = (T(K(0, 0)) * p[0] / p[2] + T(K(0, 2)) - T(uv.x())) / T(sigma);
-    residual[1] = (T(K(1, 1)) * p[1] / p[2] + T(K(1, 2)) - T(uv.y())) / T(sigma);
+    const T e0 = T(K(0, 0)) * p[0] / p[2] + T(K(0, 2)) - T(uv.x());
+    const T e1 = T(K(1, 1)) * p[1] / p[2] + T(K(1, 2)) - T(uv.y());
+    residual[0] = T(W(0, 0)) * e0 + T(W(0, 1)) * e1;
+    residual[1] = T(W(1, 0)) * e0 + T(W(1, 1)) * e1;
     return true;
   }
 };
@@ -44,12 +52,37 @@ Eigen::Isometry3d ApplyChart(const Eigen::Isometry3d& T0, const double* xi) {
   return T0 * d;
 }
 
+// W of the residual above for X₀ under T0 (see there); c = depth_noise_per_m.
+Eigen::Matrix2d ResidualWeight(const Eigen::Vector3d& X0, const Eigen::Isometry3d& T0, const Eigen::Matrix3d& K,
+                               double pixel_sigma_px, double depth_noise_per_m) {
+  Eigen::Matrix2d cov_u = pixel_sigma_px * pixel_sigma_px * Eigen::Matrix2d::Identity();
+  const Eigen::Vector3d p1 = T0 * X0;
+  if (depth_noise_per_m > 0.0 && X0.z() > 0.0 && p1.z() > 1e-6) {
+    const double z0 = X0.z();
+    const Eigen::Vector3d ray = X0 / z0;  // ∂X₀/∂z₀
+    const double sigma_z = depth_noise_per_m * z0 * z0;
+    const double sigma_lateral = pixel_sigma_px * z0 / K(0, 0);
+    Eigen::Matrix3d cov_X = sigma_z * sigma_z * ray * ray.transpose();
+    cov_X(0, 0) += sigma_lateral * sigma_lateral;
+    cov_X(1, 1) += sigma_lateral * sigma_lateral;
+    Eigen::Matrix<double, 2, 3> J_pi;
+    J_pi << K(0, 0) / p1.z(), 0.0, -K(0, 0) * p1.x() / (p1.z() * p1.z()),
+            0.0, K(1, 1) / p1.z(), -K(1, 1) * p1.y() / (p1.z() * p1.z());
+    const Eigen::Matrix<double, 2, 3> J = J_pi * T0.linear();
+    cov_u += J * cov_X * J.transpose();
+  }
+  const Eigen::Matrix2d L = Eigen::LLT<Eigen::Matrix2d>(cov_u).matrixL();
+  return L.inverse();  // (L⁻¹)ᵀ L⁻¹ = Σ_u⁻¹
+}
+
 void AddResiduals(const std::vector<Correspondence>& pairs, const std::vector<int>& use, const Eigen::Matrix3d& K,
-                  const Eigen::Isometry3d& T0, const MatchKfConfig& config, double* xi, ceres::Problem* problem) {
+                  const Eigen::Isometry3d& T0, const MatchKfConfig& config, double depth_noise_per_m, double* xi,
+                  ceres::Problem* problem) {
   for (int i : use) {
     const Correspondence& c = pairs[static_cast<size_t>(i)];
+    const Eigen::Matrix2d W = ResidualWeight(c.p_k0, T0, K, config.pixel_sigma_px, depth_noise_per_m);
     auto* cost = new ceres::AutoDiffCostFunction<ReprojectionResidual, 2, 6>(
-        new ReprojectionResidual{T0.linear(), T0.translation(), c.p_k0, c.uv_k1, K, config.pixel_sigma_px});
+        new ReprojectionResidual{T0.linear(), T0.translation(), c.p_k0, c.uv_k1, K, W});
     problem->AddResidualBlock(cost, new ceres::CauchyLoss(config.cauchy_scale), xi);
   }
 }
@@ -98,11 +131,12 @@ std::vector<int> DepthCoherent(const std::vector<Correspondence>& pairs, const s
 }
 
 RefineResult RefinePose(const std::vector<Correspondence>& pairs, const std::vector<int>& use,
-                        const Eigen::Matrix3d& K, const Eigen::Isometry3d& T_init, const MatchKfConfig& config) {
+                        const Eigen::Matrix3d& K, const Eigen::Isometry3d& T_init, const MatchKfConfig& config,
+                        double depth_noise_per_m) {
   RefineResult out;
   double xi[6] = {0, 0, 0, 0, 0, 0};
   ceres::Problem problem;
-  AddResiduals(pairs, use, K, T_init, config, xi, &problem);
+  AddResiduals(pairs, use, K, T_init, config, depth_noise_per_m, xi, &problem);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = config.refine_iterations;
@@ -117,7 +151,7 @@ RefineResult RefinePose(const std::vector<Correspondence>& pairs, const std::vec
   // The marginal at the solution: the same cost re-linearised at ξ = 0 around the refined pose.
   double xi0[6] = {0, 0, 0, 0, 0, 0};
   ceres::Problem at_solution;
-  AddResiduals(pairs, use, K, out.T_k1_k0, config, xi0, &at_solution);
+  AddResiduals(pairs, use, K, out.T_k1_k0, config, depth_noise_per_m, xi0, &at_solution);
   ceres::Covariance::Options cov_options;
   cov_options.algorithm_type = ceres::DENSE_SVD;
   ceres::Covariance covariance(cov_options);
@@ -134,7 +168,7 @@ RefineResult RefinePose(const std::vector<Correspondence>& pairs, const std::vec
 }
 
 KeyframePoseResult EstimateKeyframePose(const std::vector<Correspondence>& pairs, const Eigen::Matrix3d& K,
-                                        const MatchKfConfig& config) {
+                                        const MatchKfConfig& config, double depth_noise_per_m) {
   KeyframePoseResult out;
   out.matches = static_cast<int>(pairs.size());
   if (out.matches < std::max(4, config.min_matches)) {
@@ -153,7 +187,7 @@ KeyframePoseResult EstimateKeyframePose(const std::vector<Correspondence>& pairs
     out.reason = "depth_coherence";
     return out;
   }
-  const RefineResult refined = RefinePose(pairs, coherent, K, pnp.T_k1_k0, config);
+  const RefineResult refined = RefinePose(pairs, coherent, K, pnp.T_k1_k0, config, depth_noise_per_m);
   if (!refined.converged) {
     out.reason = "refinement_not_converged";
     return out;

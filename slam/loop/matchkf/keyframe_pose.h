@@ -33,10 +33,13 @@ struct RefineResult {
   Matrix6d cov = Matrix6d::Zero();  ///< Σ of ξ in T_k1_k0·Exp(ξ) [rotation, translation] (se3.h)
 };
 
-/// Step 6: minimises Σ ρ(‖(π(K, T·X₀) − u₁)/σ‖²) over the `use` pairs with ρ the Cauchy loss,
-/// from `T_init`; the covariance is ceres::Covariance at the solution.
+/// Step 6: minimises Σ ρ(‖W(π(K, T·X₀) − u₁)‖²) over the `use` pairs with ρ the Cauchy loss,
+/// from `T_init`; the covariance is ceres::Covariance at the solution. W whitens the pixel noise
+/// σ_px plus X₀'s stereo error carried into k1's image: depth σ_z = depth_noise_per_m·z²
+/// (= σ_d/(f·b) of k0's stereo; 0 takes the depths as exact).
 RefineResult RefinePose(const std::vector<Correspondence>& pairs, const std::vector<int>& use,
-                        const Eigen::Matrix3d& K, const Eigen::Isometry3d& T_init, const MatchKfConfig& config);
+                        const Eigen::Matrix3d& K, const Eigen::Isometry3d& T_init, const MatchKfConfig& config,
+                        double depth_noise_per_m = 0.0);
 
 /// Steps 4–6 in order. `reason` is one of too_few_matches, pnp_inliers, depth_coherence,
 /// refinement_not_converged, or empty when the pose is accepted.
@@ -51,6 +54,6 @@ struct KeyframePoseResult {
   std::vector<int> coherent_pairs;  ///< indices into the pairs of those inliers
 };
 KeyframePoseResult EstimateKeyframePose(const std::vector<Correspondence>& pairs, const Eigen::Matrix3d& K,
-                                        const MatchKfConfig& config);
+                                        const MatchKfConfig& config, double depth_noise_per_m = 0.0);
 
 }  // namespace regolith::slam

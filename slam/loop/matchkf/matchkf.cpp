@@ -13,7 +13,7 @@ namespace {
 int StepOf(const std::string& reason) {
   static const std::vector<std::string> order{"no_keyframes",    "bow_window",      "bow_global_threshold",
                                               "too_few_matches", "pnp_inliers",     "depth_coherence",
-                                              "refinement_not_converged", "roll_pitch"};
+                                              "refinement_not_converged", "roll_pitch",      "uncertain"};
   return static_cast<int>(std::find(order.begin(), order.end(), reason) - order.begin());
 }
 
@@ -84,7 +84,9 @@ MatchResult KfMatcher::VerifyPair(const Submap& query, const Submap& match, cons
   const Keyframe& k0 = match.keyframes[static_cast<size_t>(pair.k0)];
   const std::vector<Correspondence> pairs = MatchKeyframeFeatures(
       k0, *cache_->Get(k0.id), k1, *cache_->Get(k1.id), config_.max_hamming, config_.nn_ratio);
-  const KeyframePoseResult pose = EstimateKeyframePose(pairs, k1.K, config_);
+  const double fb = k0.K(0, 0) * k0.baseline_m;  // σ_z = z²·σ_d/(f·b) of k0's stereo
+  const double depth_noise_per_m = fb > 0.0 ? config_.disparity_sigma_px / fb : 0.0;
+  const KeyframePoseResult pose = EstimateKeyframePose(pairs, k1.K, config_, depth_noise_per_m);
   std::string details;
   AppendFormat(&details, " pair=%d/%d score=%.4f matches=%d inliers=%d coherent=%d", k1.id, k0.id, pair.score,
                pose.matches, pose.inliers, pose.coherent);
@@ -98,6 +100,13 @@ MatchResult KfMatcher::VerifyPair(const Submap& query, const Submap& match, cons
   AppendFormat(&details, " roll_deg=%.2f pitch_deg=%.2f", roll_pitch.x() * kDegPerRad, roll_pitch.y() * kDegPerRad);
   if (std::abs(roll_pitch.x()) > config_.max_roll_pitch_rad || std::abs(roll_pitch.y()) > config_.max_roll_pitch_rad)
     return Rejected("roll_pitch", details);
+  // Step 8's gate: a constraint whose own 1σ is beyond these cannot be told right from wrong
+  // at the evaluation's tolerance and tells the graph less than the odometry already knows.
+  const double sigma_rotation = WorstSigma(s1_s0.cov.topLeftCorner<3, 3>());
+  const double sigma_position = WorstSigma(s1_s0.cov.bottomRightCorner<3, 3>());
+  AppendFormat(&details, " sigma_rot_deg=%.2f sigma_pos_m=%.3f", sigma_rotation * kDegPerRad, sigma_position);
+  if (!(sigma_rotation <= config_.max_sigma_rotation_rad) || !(sigma_position <= config_.max_sigma_position_m))
+    return Rejected("uncertain", details);
   MatchResult r;
   r.details = details;
   r.accepted = true;

@@ -5,15 +5,18 @@
 //  3–6  ORB matches with depth, P3P-RANSAC, depth coherence, refinement (keyframe_pose.h);
 //  7    the induced submap transform T_s1_s0 = T_s1_k1 · T_k1_k0 · T_s0_k0⁻¹ and its roll/pitch;
 //  8    the constraint for the pose graph: the induced submap edge with the covariance
-//       propagated to first order through the three factors (se3.h Compose/Inverse). It fits
+//       propagated to first order through the three factors (se3.h Compose/Inverse), rejected
+//       as uncertain when its worst 1σ exceeds max_sigma_rotation_deg or max_sigma_position_m. It fits
 //       the LoopMatcher interface, and the graph keeps one node per submap; the paper's
 //       alternative (keyframe nodes + keyframe-in-submap edges + the inter-keyframe edge) is,
 //       to first order, the same information once the keyframe nodes are marginalised.
 // Rejections carry bow_window, bow_global_threshold, too_few_matches, pnp_inliers,
-// depth_coherence, refinement_not_converged or roll_pitch (the furthest step any pair reached).
+// depth_coherence, refinement_not_converged, roll_pitch or uncertain (the furthest step any pair
+// reached).
 // MatchResult::details: "keyframes=Q/M selected=N verified=V", then for the pair accepted or gone
-// furthest " pair=K1/K0 score=S matches=.. inliers=.. coherent=..", and " roll_deg=.. pitch_deg=.."
-// once its pose was refined (keyframe ids; score is the BoW L1 score).
+// furthest " pair=K1/K0 score=S matches=.. inliers=.. coherent=..", and " roll_deg=.. pitch_deg=..
+// sigma_rot_deg=.. sigma_pos_m=.." once its pose was refined (keyframe ids; score is the BoW L1
+// score; the sigmas are the constraint's worst 1σ).
 #include <memory>
 #include <string>
 

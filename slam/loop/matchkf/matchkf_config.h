@@ -27,9 +27,17 @@ struct MatchKfConfig {
   double depth_tolerance_m = 0.1;        ///< step 5: |z₁ − (R₃·X₀ + t_z)| below this is coherent [m]
   double min_depth_coherent_ratio = 0.75;  ///< step 5: coherent share of the inliers needed [-]
   double pixel_sigma_px = 1.0;           ///< step 6: feature position σ of the reprojection residual [px]
+  /// step 6: 1σ disparity error of the keyframes' depths [px], carried into the residual's weight
+  /// and so into the covariance (σ_z = z²·σ_d/(f·b), as stereo_depth.disparity_sigma_px); 0 = exact depths
+  double disparity_sigma_px = 0.25;
   double cauchy_scale = 1.0;             ///< step 6: Cauchy loss scale of the σ-normalised residual [-]
   int refine_iterations = 50;            ///< step 6: Gauss–Newton (LM) iterations cap [-]
   double max_roll_pitch_rad = 3.0 * M_PI / 180.0;  ///< step 7: induced submap roll/pitch cap [rad]
+  /// step 8: the constraint's worst 1σ rotation above this is rejected as uncertain [rad]. The
+  /// default is the loop truth's correctness tolerance (max_angle_error_deg 3°).
+  double max_sigma_rotation_rad = 3.0 * M_PI / 180.0;
+  /// step 8: ... and its worst 1σ position above this [m] (loop truth max_position_error_m 0.3 m).
+  double max_sigma_position_m = 0.3;
   int max_verified_pairs = 5;            ///< keyframe pairs per candidate geometrically verified, best score first [pairs]
   /// The vocabulary file (ours or DBoW2 text); "" = the shipped default (DefaultVocabularyPath).
   /// A run input like the dataset folder (`--vocabulary FILE`), so not a YAML key: the harness
@@ -53,9 +61,12 @@ struct MatchKfConfig {
     v.Num("depth_tolerance_m", depth_tolerance_m, "m", Bound::Positive(), "step 5: depth difference counted as coherent");
     v.Num("min_depth_coherent_ratio", min_depth_coherent_ratio, "-", Bound::Closed(0, 1), "step 5: coherent share of the inliers needed");
     v.Num("pixel_sigma_px", pixel_sigma_px, "px", Bound::Positive(), "step 6: feature position σ of the reprojection residual");
+    v.Num("disparity_sigma_px", disparity_sigma_px, "px", Bound::NonNegative(), "step 6: 1σ disparity error of the keyframe depths, weighs the residual and enters the covariance (0 = exact depths)");
     v.Num("cauchy_scale", cauchy_scale, "-", Bound::Positive(), "step 6: Cauchy loss scale of the σ-normalised residual");
     v.Num("refine_iterations", refine_iterations, "-", Bound::Closed(1, 1000), "step 6: Gauss–Newton (LM) iterations cap");
     v.Angle("max_roll_pitch_deg", max_roll_pitch_rad, Bound::OpenClosed(0, 90), "step 7: induced submap roll/pitch cap");
+    v.Angle("max_sigma_rotation_deg", max_sigma_rotation_rad, Bound::OpenClosed(0, 180), "step 8: reject as uncertain a constraint whose worst 1 sigma rotation is above this");
+    v.Num("max_sigma_position_m", max_sigma_position_m, "m", Bound::Positive(), "step 8: ... or whose worst 1 sigma position is above this");
     v.Num("max_verified_pairs", max_verified_pairs, "pairs", Bound::Closed(1, 1000), "keyframe pairs per candidate verified, best score first");
   }
   bool IsValid(std::string* why) const;  ///< = config::Validate + an odd window

@@ -112,6 +112,63 @@ TEST(KeyframePose, DepthCoherenceRejectsAPlantedWrongSolutionThatSatisfiesRansac
   EXPECT_LT((coherent.T_k1_k0.translation() - T_true.translation()).norm(), 1e-6);
 }
 
+// Monte Carlo: the stereo points of k0 carry a depth error σ_z = c·z² along their ray (and their
+// pixel σ across it), the pixels of k1 their own σ. Refined from the truth with the depth model,
+// the covariance is honest: the NEES of the pose error over many draws averages 6 (6 dof).
+// Taking the depths as exact (c = 0) on the same draws is over-confident.
+struct NeesOfDraws {
+  double with_depth_model = 0.0;
+  double without = 0.0;
+};
+
+NeesOfDraws MeanNeesOverDraws(int draws) {
+  Eigen::Matrix3d K;
+  K << 290, 0, 171.5, 0, 290, 127.5, 0, 0, 1;
+  const double baseline_m = 0.12, disparity_sigma_px = 0.25;
+  const double c = disparity_sigma_px / (K(0, 0) * baseline_m);  // σ_z = c·z²
+  MatchKfConfig config;
+  // Least squares, to test the noise model alone: the default Cauchy scale 1 also counts the
+  // robust loss's down-weighting in the covariance, which makes it conservative (NEES ~4 here).
+  config.cauchy_scale = 1000.0;
+  const Eigen::Isometry3d T_true = BodyPose(0.3, -0.1, 0.25);  // k0 → k1: 0.3 m aside, turned 14°
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), depth(1.0, 5.0);
+  NeesOfDraws mean;
+  for (int d = 0; d < draws; ++d) {
+    std::vector<Correspondence> pairs;
+    for (int i = 0; i < 60; ++i) {
+      const double z = depth(rng);
+      const Eigen::Vector3d X_true(0.6 * z * u(rng), 0.4 * z * u(rng), z);
+      Correspondence cp;
+      const double sigma_lateral = config.pixel_sigma_px * z / K(0, 0);
+      cp.p_k0 = X_true + (X_true / z) * (c * z * z * n01(rng)) +
+                Eigen::Vector3d(sigma_lateral * n01(rng), sigma_lateral * n01(rng), 0.0);
+      cp.uv_k1 = (K * (T_true * X_true)).hnormalized() +
+                 config.pixel_sigma_px * Eigen::Vector2d(n01(rng), n01(rng));
+      cp.p_k1 = T_true * X_true;
+      pairs.push_back(cp);
+    }
+    std::vector<int> all(pairs.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
+    for (const bool model : {true, false}) {
+      const RefineResult r = RefinePose(pairs, all, K, T_true, config, model ? c : 0.0);
+      EXPECT_TRUE(r.converged) << r.why;
+      const Vector6d e = Ominus(T_true, r.T_k1_k0);  // truth in the estimate's right perturbation
+      (model ? mean.with_depth_model : mean.without) += e.dot(r.cov.ldlt().solve(e)) / draws;
+    }
+  }
+  return mean;
+}
+
+TEST(KeyframePose, CovarianceWithTheStereoDepthErrorIsHonest) {
+  const NeesOfDraws nees = MeanNeesOverDraws(300);
+  std::cout << "mean NEES with the depth model " << nees.with_depth_model << ", with exact depths " << nees.without << "\n";
+  EXPECT_GT(nees.with_depth_model, 4.8) << "mean NEES of 300 draws, 6 expected";
+  EXPECT_LT(nees.with_depth_model, 7.5) << "mean NEES of 300 draws, 6 expected";
+  EXPECT_GT(nees.without, 1.5 * nees.with_depth_model) << "exact depths understate the uncertainty";
+}
+
 TEST(KeyframePose, TooFewMatchesAndTooFewInliersAreNamed) {
   const RenderedPair& p = Pair();
   const std::vector<Correspondence> three(p.pairs.begin(), p.pairs.begin() + 3);

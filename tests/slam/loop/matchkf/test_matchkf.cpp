@@ -251,5 +251,38 @@ TEST(KfMatcher, ConstraintCovarianceIsTheFirstOrderPropagationThroughAllThreeFac
       << from_keyframes;
 }
 
+// Step 8's gate: a constraint whose own worst 1σ exceeds max_sigma_rotation_deg or
+// max_sigma_position_m is rejected as uncertain, whichever of the two it exceeds.
+TEST(KfMatcher, RejectsAConstraintWhoseOwnUncertaintyExceedsTheGateAsUncertain) {
+  const TwoSubmaps exact = MakeSubmaps(0.0);
+  const auto with_keyframe_sigma = [&](double rotation_rad, double position_m) {
+    TwoSubmaps s = exact;
+    Matrix6d cov = Matrix6d::Zero();
+    cov.topLeftCorner<3, 3>() = Eigen::Matrix3d::Identity() * rotation_rad * rotation_rad;
+    cov.bottomRightCorner<3, 3>() = Eigen::Matrix3d::Identity() * position_m * position_m;
+    for (auto& kf : s.newer.keyframes) kf.cov_submap_kf = cov;
+    return s;
+  };
+  const double deg = M_PI / 180.0;
+  const struct {
+    double rotation_rad, position_m;
+    const char* reason;
+  } cases[] = {{0.5 * deg, 0.01, ""}, {5.0 * deg, 0.01, "uncertain"}, {0.5 * deg, 0.5, "uncertain"}};
+  for (const auto& c : cases) {
+    KfMatcher matcher(MatchKfConfig{}, PlaneCache());
+    const MatchResult r = RunMatch(with_keyframe_sigma(c.rotation_rad, c.position_m), &matcher);
+    EXPECT_EQ(r.reason, c.reason) << "keyframe σ " << c.rotation_rad / deg << "°, " << c.position_m << " m: " << r.details;
+    EXPECT_NE(r.details.find(" sigma_rot_deg="), std::string::npos) << r.details;
+  }
+  MatchKfConfig loose;
+  loose.max_sigma_rotation_rad = 10.0 * deg;
+  loose.max_sigma_position_m = 1.0;
+  KfMatcher tolerant(loose, PlaneCache());
+  const MatchResult r = RunMatch(with_keyframe_sigma(5.0 * deg, 0.5), &tolerant);
+  EXPECT_TRUE(r.accepted) << "the bounds are the config's: " << r.reason << " " << r.details;
+  EXPECT_GT(WorstSigma(r.cov.topLeftCorner<3, 3>()), 4.9 * deg) << "the keyframe's σ is in the constraint's";
+  EXPECT_GT(WorstSigma(r.cov.bottomRightCorner<3, 3>()), 0.49);
+}
+
 }  // namespace
 }  // namespace regolith::slam
