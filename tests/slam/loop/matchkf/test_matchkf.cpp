@@ -284,5 +284,18 @@ TEST(KfMatcher, RejectsAConstraintWhoseOwnUncertaintyExceedsTheGateAsUncertain) 
   EXPECT_GT(WorstSigma(r.cov.bottomRightCorner<3, 3>()), 0.49);
 }
 
+// Step 6's depth model reaches the constraint: the keyframes' disparity σ widens the covariance
+// (with exact keyframe poses, all of it is the keyframe pair's).
+TEST(KfMatcher, TheKeyframesDisparitySigmaWidensTheConstraintsCovariance) {
+  const TwoSubmaps s = MakeSubmaps(0.0);
+  MatchKfConfig exact_depths;
+  exact_depths.disparity_sigma_px = 0.0;
+  KfMatcher with_model(MatchKfConfig{}, PlaneCache()), without(exact_depths, PlaneCache());
+  const MatchResult r1 = RunMatch(s, &with_model), r0 = RunMatch(s, &without);
+  ASSERT_TRUE(r1.accepted && r0.accepted) << r1.reason << " / " << r0.reason;
+  ASSERT_EQ(r1.evidence.query_keyframe_id, r0.evidence.query_keyframe_id) << "the same pair is verified";
+  EXPECT_GT(r1.cov.trace(), 1.05 * r0.cov.trace()) << "with σ_d " << MatchKfConfig{}.disparity_sigma_px << " px";
+}
+
 }  // namespace
 }  // namespace regolith::slam
