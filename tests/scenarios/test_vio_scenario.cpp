@@ -4,6 +4,8 @@
 // dropped frame and a 0.5 s IMU gap, each reported as what it is.
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -222,6 +224,7 @@ class TrackedLoop {
         tracker_(slam::FeatureTrackerConfig{}) {}
   int frames() const { return FrameCount(s_, trajectory_.duration_s(), 0); }
   const Eigen::Matrix3d& K() const { return rectifier_.calibration().K; }
+  double baseline_m() const { return rectifier_.calibration().baseline_m; }
   /// Renders and tracks the next frame; `pair` receives its images, depth and exact poses.
   const std::vector<slam::vio::Track>& Next(sim::StereoPair* pair) {
     const int64_t t_ns = FrameTimeNs(s_, k_);
@@ -364,6 +367,57 @@ TEST(ScenarioVio, KltTrackErrorGrowsAsTheObservationModelsRandomWalk) {
   EXPECT_GT(std::sqrt(growth2), 0.7 * model) << "tracks drift less than the model says";
   EXPECT_LT(std::sqrt(growth2), 1.4 * model) << "tracks drift more than the model says";
   EXPECT_LT(sigma(1), slam::VioConfig{}.pixel_sigma_px) << "one frame's error";
+}
+
+// The stereo match of every track (u_left − u_right) against the exact disparity f·b/z of the
+// rendered depth at the left pixel (bilinear, smooth neighbourhoods only), over the quick lab
+// loop: the 68th percentile of |error| (≈ 1σ), and how much of a track's error it keeps five
+// frames later (the correlation of the two errors). Measured 2026-12-25 on issue 38's look: mean
+// +0.050 px, 68th percentile 0.19 px, correlation 0.72 over 15258 pairs: the error persists
+// along a track, so the window's per-frame right residuals are not independent draws (their
+// σ, √(0.5² + age·0.3²) px each, is larger than the measured one, so each is conservative).
+TEST(ScenarioVio, StereoDisparityErrorAgainstTheRenderedDepth) {
+  TrackedLoop loop;
+  const Eigen::Matrix3d& K = loop.K();
+  std::vector<double> errors;
+  std::map<int64_t, std::map<int, double>> by_track;  // track id → age → error
+  sim::StereoPair pair;
+  for (int k = 0, frames = loop.frames(); k < frames; ++k) {
+    for (const auto& t : loop.Next(&pair)) {
+      Eigen::Vector3d P;
+      if (!t.has_right || !PointAt(pair.left.depth, K, t.left, &P)) continue;
+      cv::Mat patch;
+      cv::getRectSubPix(pair.left.depth, cv::Size(1, 1), t.left, patch, CV_32F);
+      const double z = patch.at<float>(0, 0);
+      if (!(z > 0)) continue;
+      const double e = (t.left.x - t.right.x) - K(0, 0) * loop.baseline_m() / z;
+      errors.push_back(e);
+      by_track[t.id][t.age] = e;
+    }
+  }
+  ASSERT_GT(errors.size(), 1000u);
+  std::vector<double> a = errors;
+  for (double& x : a) x = std::abs(x);
+  std::sort(a.begin(), a.end());
+  double mean = 0;
+  for (double x : errors) mean += x / errors.size();
+  double sxx = 0, syy = 0, sxy = 0;
+  int pairs = 0;
+  for (const auto& [id, ages] : by_track)
+    for (const auto& [age, e] : ages)
+      if (ages.count(age + 5)) {
+        const double f = ages.at(age + 5);
+        sxx += (e - mean) * (e - mean);
+        syy += (f - mean) * (f - mean);
+        sxy += (e - mean) * (f - mean);
+        ++pairs;
+      }
+  std::cout << "disparity error: mean " << mean << " px, 68th percentile of |error| " << a[static_cast<size_t>(0.68 * (a.size() - 1))]
+            << " px over " << errors.size() << " matches; correlation with the same track 5 frames later "
+            << sxy / std::sqrt(sxx * syy) << " (" << pairs << " pairs)\n";
+  const double sigma_model = std::sqrt(2.0) * slam::VioConfig{}.pixel_sigma_px;  // u_l and u_r, independent
+  EXPECT_LT(a[static_cast<size_t>(0.68 * (a.size() - 1))], sigma_model) << "the model understates the disparity noise";
+  EXPECT_LT(std::abs(mean), 0.1) << "px: a disparity bias is a scale error no window can average away";
 }
 
 }  // namespace
