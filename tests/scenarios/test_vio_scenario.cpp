@@ -372,8 +372,9 @@ TEST(ScenarioVio, KltTrackErrorGrowsAsTheObservationModelsRandomWalk) {
 // The stereo match of every track (u_left − u_right) against the exact disparity f·b/z of the
 // rendered depth at the left pixel (bilinear, smooth neighbourhoods only), over the quick lab
 // loop: the 68th percentile of |error| (≈ 1σ), and how much of a track's error it keeps five
-// frames later (the correlation of the two errors). Measured 2026-12-25 on issue 38's look: mean
-// +0.050 px, 68th percentile 0.19 px, correlation 0.72 over 15258 pairs: the error persists
+// frames later (the correlation of the two errors). Measured 2026-12-25: mean +0.046 px, 68th
+// percentile 0.19 px, correlation 0.66 over 15621 pairs (issue 38's look on branch site: +0.050,
+// 0.19, 0.72 over 15258): the error persists
 // along a track, so the window's per-frame right residuals are not independent draws (their
 // σ, √(0.5² + age·0.3²) px each, is larger than the measured one, so each is conservative).
 TEST(ScenarioVio, StereoDisparityErrorAgainstTheRenderedDepth) {
