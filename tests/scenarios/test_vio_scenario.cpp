@@ -374,9 +374,10 @@ TEST(ScenarioVio, KltTrackErrorGrowsAsTheObservationModelsRandomWalk) {
 // loop: the 68th percentile of |error| (≈ 1σ), and how much of a track's error it keeps five
 // frames later (the correlation of the two errors). Measured 2026-12-25: mean +0.046 px, 68th
 // percentile 0.19 px, correlation 0.66 over 15621 pairs (issue 38's look on branch site: +0.050,
-// 0.19, 0.72 over 15258): the error persists
-// along a track, so the window's per-frame right residuals are not independent draws (their
-// σ, √(0.5² + age·0.3²) px each, is larger than the measured one, so each is conservative).
+// 0.19, 0.72 over 15258). The error persists along a track, so the window's per-frame right
+// residuals are not independent draws (their σ, √(0.5² + age·0.3²) px each, is larger than the
+// measured one, so each alone is conservative). PointAt only checks that the neighbourhood is
+// smooth; the depth is read bilinearly at the sub-pixel position.
 TEST(ScenarioVio, StereoDisparityErrorAgainstTheRenderedDepth) {
   TrackedLoop loop;
   const Eigen::Matrix3d& K = loop.K();

@@ -100,8 +100,8 @@ MatchResult KfMatcher::VerifyPair(const Submap& query, const Submap& match, cons
   AppendFormat(&details, " roll_deg=%.2f pitch_deg=%.2f", roll_pitch.x() * kDegPerRad, roll_pitch.y() * kDegPerRad);
   if (std::abs(roll_pitch.x()) > config_.max_roll_pitch_rad || std::abs(roll_pitch.y()) > config_.max_roll_pitch_rad)
     return Rejected("roll_pitch", details);
-  // Step 8's gate: a constraint whose own 1σ is beyond these cannot be told right from wrong
-  // at the evaluation's tolerance and tells the graph less than the odometry already knows.
+  // Step 8's gate: a constraint whose own 1σ is beyond the evaluation's correctness tolerance
+  // (the defaults) cannot be told right from wrong by its own evidence.
   const double sigma_rotation = WorstSigma(s1_s0.cov.topLeftCorner<3, 3>());
   const double sigma_position = WorstSigma(s1_s0.cov.bottomRightCorner<3, 3>());
   AppendFormat(&details, " sigma_rot_deg=%.2f sigma_pos_m=%.3f", sigma_rotation * kDegPerRad, sigma_position);

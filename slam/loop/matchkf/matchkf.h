@@ -6,8 +6,8 @@
 //  7    the induced submap transform T_s1_s0 = T_s1_k1 · T_k1_k0 · T_s0_k0⁻¹ and its roll/pitch;
 //  8    the constraint for the pose graph: the induced submap edge with the covariance
 //       propagated to first order through the three factors (se3.h Compose/Inverse), rejected
-//       as uncertain when its worst 1σ exceeds max_sigma_rotation_deg or max_sigma_position_m. It fits
-//       the LoopMatcher interface, and the graph keeps one node per submap; the paper's
+//       as uncertain when its worst 1σ exceeds max_sigma_rotation_deg or max_sigma_position_m.
+//       It fits the LoopMatcher interface, and the graph keeps one node per submap; the paper's
 //       alternative (keyframe nodes + keyframe-in-submap edges + the inter-keyframe edge) is,
 //       to first order, the same information once the keyframe nodes are marginalised.
 // Rejections carry bow_window, bow_global_threshold, too_few_matches, pnp_inliers,
