@@ -1,9 +1,12 @@
 // Sweep points as child processes: fork/exec in their own process group, output to log.txt,
-// timeouts by SIGTERM then SIGKILL to the group.
+// timeouts by SIGTERM then SIGKILL to the group. A point dies with the sweep that started it
+// (PR_SET_PDEATHSIG), so a sweep killed outright (SIGKILL, the OOM killer, a cluster's
+// preemption) leaves no orphan writing into a folder that the next run redoes.
 #include "scenarios/sweep_runner.h"
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -31,10 +34,14 @@ pid_t Start(const PointJob& job, const std::string& log) {
   std::vector<char*> argv;
   for (const std::string& a : job.argv) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid > 0) setpgid(pid, pid);  // also here: no race with a timeout right after the fork
   if (pid != 0) return pid;
   setpgid(0, 0);  // its own group: a timeout kills the point's children too
+  // Its own group also means a signal to the sweep's group does not reach it: tie it to the sweep.
+  prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (getppid() != parent) _exit(128 + SIGKILL);  // the sweep died before the line above
   const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd >= 0) {
     dup2(fd, 1);

@@ -1,12 +1,19 @@
 // Issue 10 end to end through the CLI: a three-point quick sun sweep closes loops with
 // precision 1 and valid recall values; two emitted jobs run by GNU parallel and `regolith
-// aggregate` give byte for byte the sweep.csv of `regolith sweep`; a re-run resumes.
+// aggregate` give byte for byte the sweep.csv of `regolith sweep`; a re-run resumes; a sweep
+// killed at random moments leaves complete or absent reports and resumes to the same results.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <signal.h>
+
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
+#include <random>
+#include <thread>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -74,7 +81,9 @@ TEST(SweepCli, QuickSunSweepOfThreePointsClosesLoopsWithPrecisionOne) {
     EXPECT_LE(recall, 1.0);
     if (row.at("strategy") == "none") continue;
     EXPECT_EQ(row.at("false_constraints"), "0");
-    if (!row.at("loop_precision").empty()) EXPECT_EQ(row.at("loop_precision"), "1.0000");
+    if (!row.at("loop_precision").empty()) {
+      EXPECT_EQ(row.at("loop_precision"), "1.0000");
+    }
     if (row.at("lighting.revisit.sun_azimuth_delta_deg") == "0") recalled_at_zero += recall > 0 ? 1 : 0;
   }
   EXPECT_GE(recalled_at_zero, 2) << "under the same sun at least two modalities close a loop";
@@ -150,6 +159,94 @@ TEST(SweepCli, PointsSharingTheirFirstPassThroughTheFrameCacheGiveTheReportsOfIn
   }
   EXPECT_EQ(points, 2);
   EXPECT_GT(hits, 0) << "the second point shares the first pass of the first";
+}
+
+/// Every process whose command line names `dir` (a point of that sweep still running).
+std::vector<std::string> ProcessesNaming(const fs::path& dir) {
+  std::vector<std::string> found;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string pid = entry.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos || pid == std::to_string(getpid())) continue;
+    std::string cmdline = ReadFile(entry.path() / "cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find(dir.string()) != std::string::npos) found.push_back(pid + ": " + cmdline);
+  }
+  return found;
+}
+
+/// Starts `regolith sweep` as its own session (so that killing it is what a scheduler does).
+pid_t StartSweep(const std::string& sweep, const fs::path& out) {
+  const std::string log = (out.string() + ".log");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setsid();
+    const std::string command = "exec " + Cli() + " sweep " + sweep + " --jobs 2 --out " + out.string() + " >>" +
+                                log + " 2>&1";
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+/// Issue 35, "complete or absent": kills `regolith sweep` at seeded random moments, alternately
+/// with SIGKILL (nothing runs after it: no handler, the points are only tied to the sweep by
+/// PR_SET_PDEATHSIG) and SIGTERM (the sweep stops its points). After each kill no point process
+/// is left, and every point folder holds a complete report (report.json parses with its
+/// strategies, report.md beside it) or no report.json. The re-run then redoes exactly the points
+/// without one, and every point's report equals that of an uninterrupted sweep.
+TEST(SweepCli, ASweepKilledAtRandomMomentsLeavesCompleteOrAbsentReportsAndRedoesOnlyTheKilledPoints) {
+  const fs::path reference = Fresh("kill_reference"), killed = Fresh("kill_killed");
+  const std::string sweep = Data("tiny_sweep.yaml");
+  const auto t0 = std::chrono::steady_clock::now();
+  const Result whole = Shell("timeout 600 " + Cli() + " sweep " + sweep + " --jobs 2 --no-frame-cache --out " +
+                             reference.string());
+  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const double sweep_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::mt19937 rng(35);
+  std::uniform_real_distribution<double> moment(0.02, 0.9);
+  int complete = 0, kills = 0;
+  for (int k = 0; k < 6 && complete < 2; ++k) {
+    const pid_t pid = StartSweep(sweep, killed);
+    ASSERT_GT(pid, 0);
+    const double at_s = moment(rng) * sweep_s;
+    std::this_thread::sleep_for(std::chrono::duration<double>(at_s));
+    const int sig = k % 2 == 0 ? SIGKILL : SIGTERM;
+    kill(pid, sig);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    ++kills;
+    SCOPED_TRACE("kill " + std::to_string(k) + " (signal " + std::to_string(sig) + ") at " + std::to_string(at_s) + " s");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a point that outlived the sweep would show now
+    const std::vector<std::string> left = ProcessesNaming(killed);
+    EXPECT_TRUE(left.empty()) << left.size() << " processes outlived the sweep, the first: " << left.front();
+    complete = 0;
+    if (!fs::exists(killed / "points")) continue;
+    for (const auto& point : fs::directory_iterator(killed / "points")) {
+      const fs::path report = point.path() / "report.json";
+      if (!fs::exists(report)) continue;
+      const nlohmann::json j = nlohmann::json::parse(ReadFile(report), nullptr, /*allow_exceptions=*/false);
+      EXPECT_FALSE(j.is_discarded()) << report << " is there but does not parse: a half-written report";
+      EXPECT_TRUE(!j.is_discarded() && j.contains("strategies")) << report;
+      complete += fs::exists(point.path() / "report.md") ? 1 : 0;
+    }
+  }
+  EXPECT_GE(kills, 2);
+  const Result resumed = Shell("timeout 600 " + Cli() + " sweep " + sweep + " --jobs 2 --out " + killed.string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("2/2 done (" + std::to_string(complete) + " skipped as complete)"), std::string::npos)
+      << "the re-run redoes exactly the " << 2 - complete << " points without a complete report:\n"
+      << resumed.output;
+  int points = 0;
+  for (const auto& entry : fs::directory_iterator(reference / "points")) {
+    SCOPED_TRACE(entry.path().filename().string());
+    const fs::path twin = killed / "points" / entry.path().filename();
+    ASSERT_TRUE(fs::exists(twin / "report.json"));
+    EXPECT_EQ(ComparableReport(entry.path()), ComparableReport(twin)) << "a killed and resumed point differs";
+    ++points;
+  }
+  EXPECT_EQ(points, 2);
+  EXPECT_EQ(ReadFile(killed / "sweep.csv"), ReadFile(reference / "sweep.csv"));
 }
 
 }  // namespace
