@@ -109,6 +109,7 @@ std::string SamplesCsv(const HuntSpec& spec, const HuntResult& result) {
 std::vector<BoundaryRow> HuntBoundaries(const HuntSpec& spec, const HuntResult& result) {
   std::vector<BoundaryRow> rows;
   for (size_t k = 0; k < spec.keys.size(); ++k) {
+    if (spec.keys[k].kind == HuntKey::Kind::kCategorical) continue;
     for (const std::string& s : spec.strategies) {
       std::vector<std::pair<double, double>> samples;
       for (size_t i = 0; i < result.points.size(); ++i)

@@ -25,7 +25,8 @@ struct BoundaryRow {
 };
 
 /// Per key and strategy under test: the boundary of recall 0.5 over every point whose strategy
-/// had loops that should match (recall is undefined without them).
+/// had loops that should match (recall is undefined without them). A categorical key (a terrain
+/// seed) has no order, so no boundary: it gets no row.
 std::vector<BoundaryRow> HuntBoundaries(const HuntSpec& spec, const HuntResult& result);
 
 /// The shrunk failure's scenario file: the header comment, then the point with `expect:`.

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <set>
 
+#include "scenarios/hunt_report.h"
 #include "scenarios/hunt_run.h"
 #include "scenarios/hunt_search.h"
 
@@ -197,6 +198,39 @@ TEST(HuntDriver, FindsBisectsAndShrinksASyntheticFailureRegion) {
   const std::vector<HuntPoint> again = RunHunt(spec, options, evaluate).points;
   ASSERT_EQ(again.size(), r.points.size()) << "the same spec and verdicts give the same points (resume)";
   for (size_t i = 0; i < again.size(); ++i) EXPECT_EQ(again[i].values, r.points[i].values) << again[i].name;
+}
+
+TEST(HuntBoundaries, OrderedKeysGetARowPerStrategyACategoricalKeyNone) {
+  HuntSpec spec;
+  spec.strategies = {"3d", "kf"};
+  spec.keys = {Key("lighting.revisit.sun_azimuth_delta_deg", 0, 180, 0),
+               Key("terrain.seed", 1, 1000, 21, HuntKey::Kind::kCategorical),
+               Key("path.segments[1].revisit.lateral_offset_m", 0, 2, 0, HuntKey::Kind::kInteger)};
+  HuntResult result;
+  for (int i = 0; i < 6; ++i) {
+    HuntPoint p;
+    p.name = "d00" + std::to_string(i);
+    p.values = {30.0 * i, 100.0 + i, double(i % 3)};
+    PointVerdict v;
+    for (const char* s : {"3d", "kf"}) {
+      StrategyOutcome o;
+      o.strategy = s;
+      o.should_match = 1;
+      o.recalled = p.values[0] < 90 ? 1 : 0;
+      o.recall = o.recalled;
+      v.strategies.push_back(o);
+    }
+    result.points.push_back(p);
+    result.verdicts.push_back(v);
+  }
+  const std::vector<BoundaryRow> rows = HuntBoundaries(spec, result);
+  ASSERT_EQ(rows.size(), 4u) << "two ordered keys times two strategies; the seed has no boundary";
+  for (const BoundaryRow& r : rows) EXPECT_NE(r.key, "terrain.seed");
+  EXPECT_EQ(rows[0].key, "lighting.revisit.sun_azimuth_delta_deg");
+  EXPECT_EQ(rows[0].strategy, "3d");
+  EXPECT_EQ(rows[0].estimate.samples, 6);
+  EXPECT_GE(rows[0].estimate.value, 60.0);
+  EXPECT_LE(rows[0].estimate.value, 90.0) << "recall falls between the samples at 60 and 90 deg";
 }
 
 }  // namespace
