@@ -39,6 +39,8 @@ struct HuntArgs {
   int max_skipped_frames = 0;
   std::string promote;                         ///< OUT/failures/ID to copy into the corpus
   std::string corpus = "scenarios/regressions";  ///< the corpus folder
+  bool no_frame_cache = false;
+  bool keep_frame_cache = false;
 };
 
 std::string TodayUtc() {
@@ -68,7 +70,8 @@ bool NotOlder(const fs::path& file, const fs::path& than) {
 /// Runs hunt points as `regolith run` processes (or emits them) and judges their reports.
 class ProcessEvaluator {
  public:
-  ProcessEvaluator(const scenarios::HuntSpec& spec, const HuntArgs& args) : spec_(spec), args_(args), exe_(SelfExe()) {}
+  ProcessEvaluator(const scenarios::HuntSpec& spec, const HuntArgs& args)
+      : spec_(spec), args_(args), exe_(SelfExe()), frame_cache_(args.no_frame_cache ? "" : FrameCacheDir(args.out)) {}
 
   std::vector<scenarios::PointVerdict> operator()(const std::vector<scenarios::HuntPoint>& batch) const {
     std::vector<std::string> pending;
@@ -81,11 +84,11 @@ class ProcessEvaluator {
       scenarios::WriteTextFile(folder + "/point.json", pj.dump(1) + "\n");
       if (scenarios::PointComplete(folder) || Crashed(folder)) continue;
       pending.push_back(folder);
-      jobs.push_back({p.name, folder, RunArgv(exe_, folder, spec_.StrategyList())});
+      jobs.push_back({p.name, folder, RunArgv(exe_, folder, spec_.StrategyList(), frame_cache_)});
     }
     if (!args_.emit_jobs.empty() && !pending.empty()) {
       const int n = EmitRunJobs(pending, spec_.StrategyList(), spec_.timeout_s, spec_.name, args_.emit_jobs,
-                                args_.out + "/hunt.sbatch");
+                                args_.out + "/hunt.sbatch", frame_cache_);
       throw scenarios::HuntPending(std::to_string(n) + " jobs of the next batch in " + args_.emit_jobs +
                                    "; run them (parallel --jobs 2 < " + args_.emit_jobs + ", or sbatch " + args_.out +
                                    "/hunt.sbatch), then run this command again");
@@ -131,6 +134,7 @@ class ProcessEvaluator {
   const scenarios::HuntSpec& spec_;
   const HuntArgs& args_;
   std::string exe_;
+  std::string frame_cache_;  ///< shared by the points: the drive up to the revisit is rendered once
 };
 
 int Hunt(const HuntArgs& args) {
@@ -149,6 +153,10 @@ int Hunt(const HuntArgs& args) {
   } catch (const scenarios::HuntPending& pending) {
     std::printf("%s\n", pending.what());
     return 0;
+  }
+  if (!args.no_frame_cache && !args.keep_frame_cache) {
+    std::error_code ec;  // the hunt is complete: nothing will read the frames again
+    fs::remove_all(FrameCacheDir(args.out), ec);
   }
   scenarios::WriteHuntResults(spec, result, args.out, args.max_skipped_frames);
   RunHuntPlotScript(args.out);
@@ -191,6 +199,10 @@ const CommandRegistrar kHunt{
                      "OUT/hunt.sbatch) and stop; re-run after they finished to go on");
       sub.add_option("--timeout-s", args->timeout_s, "Wall-time limit per point, overrides the file's timeout_s [s]")
           ->check(IntegerIn(1, 7 * 24 * 3600));
+      sub.add_flag("--no-frame-cache", args->no_frame_cache,
+                   "Render every point's frames itself (default: points share OUT/frame_cache, so the drive "
+                   "before the revisit is rendered once)");
+      sub.add_flag("--keep-frame-cache", args->keep_frame_cache, "Keep OUT/frame_cache when the hunt is complete");
       sub.add_option("--max-skipped-frames", args->max_skipped_frames,
                      "More frames without an odometry estimate count as a tracking loss")
           ->check(IntegerIn(0, 1000000))

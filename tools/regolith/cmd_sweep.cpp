@@ -34,9 +34,6 @@ struct SweepArgs {
   bool keep_frame_cache = false;
 };
 
-/// The frame cache every point of a sweep shares: points with a common first pass render it once.
-std::string FrameCacheDir(const std::string& out) { return fs::absolute(out).lexically_normal().string() + "/frame_cache"; }
-
 std::string Minutes(double s) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.1f min", s / 60.0);

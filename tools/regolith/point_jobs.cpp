@@ -23,6 +23,8 @@ std::string SelfExe() {
   return std::string(buf, static_cast<size_t>(n));
 }
 
+std::string FrameCacheDir(const std::string& out) { return fs::absolute(out).lexically_normal().string() + "/frame_cache"; }
+
 std::vector<std::string> RunArgv(const std::string& exe, const std::string& folder, const std::string& strategies,
                                  const std::string& frame_cache) {
   std::vector<std::string> argv{exe, "run", folder + "/scenario.yaml", "--out", folder, "--strategies", strategies};

@@ -9,6 +9,9 @@ namespace regolith::tools {
 
 /// This executable's path (/proc/self/exe); throws when it cannot be found.
 std::string SelfExe();
+/// OUT/frame_cache as an absolute path: the frame cache the points of one sweep or hunt share,
+/// so that points with a common first pass render it once (scenarios/frame_cache.h).
+std::string FrameCacheDir(const std::string& out);
 /// `exe run FOLDER/scenario.yaml --out FOLDER --strategies LIST [--frame-cache DIR]`.
 std::vector<std::string> RunArgv(const std::string& exe, const std::string& folder, const std::string& strategies,
                                  const std::string& frame_cache = "");
