@@ -7,6 +7,12 @@ option(REGOLITH_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer on every regolith target (tools/sanitize builds
 # it in build-asan/ and runs the parsers' and SLAM libraries' unit tests and a --quick scenario).
 option(REGOLITH_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets of the input readers (tests/fuzz; clang only): every regolith target gets
+# coverage instrumentation, -fsanitize=fuzzer-no-link. tools/fuzz builds it in build-fuzz/.
+option(REGOLITH_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(REGOLITH_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "REGOLITH_FUZZ needs clang (CMAKE_CXX_COMPILER=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+endif()
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -41,4 +47,7 @@ if(REGOLITH_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+if(REGOLITH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -17,6 +17,9 @@ function(regolith_target_defaults target)
     target_compile_options(${target} PRIVATE ${sanitize})
     target_link_options(${target} PUBLIC ${sanitize})
   endif()
+  if(REGOLITH_FUZZ)
+    target_compile_options(${target} PRIVATE -fsanitize=fuzzer-no-link)
+  endif()
 endfunction()
 
 # A module library is every .cpp in the folder that calls it (the folder is the library).

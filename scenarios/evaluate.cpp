@@ -44,7 +44,10 @@ std::vector<StampedPose> ReadEurocCsv(const std::string& path) {
     if (!(ss >> t >> x >> y >> z >> qw >> qx >> qy >> qz)) {
       throw std::runtime_error(path + ":" + std::to_string(line) + ": expected 't_ns, x, y, z, qw, qx, qy, qz'");
     }
-    poses.push_back({t, PoseOf(x, y, z, Eigen::Quaterniond(qw, qx, qy, qz))});
+    const Eigen::Quaterniond q(qw, qx, qy, qz);
+    if (!std::isfinite(x + y + z) || !std::isfinite(q.norm()) || q.norm() < 1e-6)  // as ReadTum
+      throw std::runtime_error(path + ":" + std::to_string(line) + ": not a finite pose with a unit quaternion");
+    poses.push_back({t, PoseOf(x, y, z, q)});
   }
   return poses;
 }
@@ -71,7 +74,13 @@ std::vector<StampedPose> ReadKitti(const std::string& path, const std::string& d
     if (static_cast<size_t>(line) > stamps.size()) {
       throw std::runtime_error(path + ":" + std::to_string(line) + ": more poses than " + times_path + " has stamps");
     }
-    Eigen::Isometry3d T(P);
+    const Eigen::Matrix3d R = P.topLeftCorner<3, 3>();
+    // KITTI files carry 6-9 digits: a rotation to 1e-4, then made exactly one.
+    if (!P.allFinite() || (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() > 1e-4 || R.determinant() < 0.0)
+      throw std::runtime_error(path + ":" + std::to_string(line) + ": the left 3x3 block is not a rotation");
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Quaterniond(R).normalized().toRotationMatrix();
+    T.translation() = P.topRightCorner<3, 1>();
     poses.push_back({stamps[line - 1], T_body_cam * T * T_body_cam.inverse()});
   }
   return poses;

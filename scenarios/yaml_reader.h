@@ -14,10 +14,14 @@
 
 namespace regolith::scenarios {
 
-/// A scenario file error; what() is the full one-line message.
+/// `text` with every control character written out (\n, \t, \r, \xHH for the rest): a message
+/// that quotes a file's keys or values stays one line whatever they hold.
+std::string OneLine(const std::string& text);
+
+/// A scenario file error; what() is the full one-line message (OneLine of what it was given).
 class ScenarioError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit ScenarioError(const std::string& what) : std::runtime_error(OneLine(what)) {}
 };
 
 /// An allowed interval for a number; open or closed at each end (one type with the SLAM

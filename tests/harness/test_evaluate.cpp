@@ -10,6 +10,7 @@
 #include "scenarios/evaluate.h"
 #include "slam/io/output_writers.h"
 #include "slam/io/time_stamp.h"
+#include "tests/fuzz/euroc_template.h"
 
 namespace regolith::scenarios {
 namespace {
@@ -81,6 +82,39 @@ TEST(Evaluate, MalformedTrajectoryNamesFileAndLine) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("est.tum:2"), std::string::npos) << e.what();
   }
+}
+
+std::string ReadError(const std::string& path, const std::string& format, const std::string& dataset = "") {
+  try {
+    ReadTrajectory(path, format, dataset);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Found by tools/fuzz (fuzz_trajectory): a KITTI row whose 3x3 block is no rotation was read as a
+// pose (here a shear of 4), and a EuRoC row with a zero quaternion too (TUM refused it; NaN and
+// inf do not parse as numbers in either).
+TEST(Evaluate, TrajectoryRowsThatAreNoPoseAreRejectedNamingFileAndLine) {
+  const std::string dir = TempDir("no_pose");
+  fuzz::WriteEurocTree(dir + "/dataset");  // the frame stamps of kitti/times.txt and the rig
+  std::ofstream(dir + "/shear.txt") << "1 0 0 0 0 1 0 0 0 0 1 0\n1 0 0 0 0 1 0 0 4 0 1 0\n";
+  EXPECT_NE(ReadError(dir + "/shear.txt", "kitti", dir + "/dataset").find("shear.txt:2: the left 3x3 block is not a rotation"),
+            std::string::npos);
+  std::ofstream(dir + "/good.txt") << "1 0 0 0 0 1 0 0 0 0 1 0\n0.9999999 -0.0001 0 0.05 0.0001 0.9999999 0 0 0 0 1 0\n";
+  const auto kitti = ReadTrajectory(dir + "/good.txt", "kitti", dir + "/dataset");
+  ASSERT_EQ(kitti.size(), 2u) << "six to nine digits of a rotation are one";
+  const Eigen::Matrix3d R = kitti[1].T_world_body.linear();
+  EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-12) << "made exactly a rotation";
+  for (const char* row : {"1000000000,0,0,0,nan,0,0,0", "1000000000,0,0,0,0,0,0,0", "1000000000,inf,0,0,1,0,0,0"}) {
+    std::ofstream(dir + "/est.csv") << "#t,x,y,z,qw,qx,qy,qz\n" << row << "\n";
+    EXPECT_NE(ReadError(dir + "/est.csv", "euroc").find("est.csv:2: "), std::string::npos) << row;
+  }
+  std::ofstream(dir + "/est.csv") << "#t,x,y,z,qw,qx,qy,qz\n1000000000,0,0,0,0,0,0,0\n";
+  EXPECT_NE(ReadError(dir + "/est.csv", "euroc").find("est.csv:2: not a finite pose with a unit quaternion"),
+            std::string::npos)
+      << "a zero quaternion: " << ReadError(dir + "/est.csv", "euroc");
 }
 
 TEST(Evaluate, LoopsAreScoredAgainstFrameOverlap) {

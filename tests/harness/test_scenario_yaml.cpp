@@ -4,9 +4,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <string>
 
+#include "scenarios/hunt.h"
 #include "scenarios/scenario_yaml.h"
+#include "scenarios/sweep.h"
 #include "sim/motion/trajectory.h"
 
 namespace regolith::scenarios {
@@ -57,6 +60,34 @@ TEST(ScenarioYaml, ValidTextParsesWithDefaultsAndUnits) {
 TEST(ScenarioYaml, UnknownKeyNamesFileKeyAndLine) {
   const std::string e = ErrorOf(Replace(kValid, "  speed_mps: 0.2\n", "  speed_mps: 0.2\n  sped_mps: 1\n"));
   EXPECT_NE(e.find("broken.yaml:6: path.sped_mps: unknown key"), std::string::npos) << e;
+}
+
+// Found by tools/fuzz (fuzz_hunt_file, fuzz_sweep_file): a key holding a newline or a NUL was
+// quoted raw, so the one-line error spanned lines. Every ScenarioError now writes control
+// characters out (OneLine), in scenario, sweep and hunt files alike.
+TEST(ScenarioYaml, ErrorsQuotingKeysWithControlCharactersStayOneLine) {
+  const std::string e = ErrorOf(Replace(kValid, "  speed_mps: 0.2\n", "  speed_mps: 0.2\n  \"sped\\nmps\": 1\n"));
+  EXPECT_NE(e.find("broken.yaml:6: path.sped\\nmps: unknown key"), std::string::npos) << e;
+  const std::string dir = std::string(REGOLITH_SOURCE_DIR) + "/scenarios/";
+  for (const auto& parse : {std::function<void()>([&] {
+                              ParseSweepText("base: ../revisit.yaml\ngrid: {lighting.revisit.sun_azimuth_delta_deg: [0, 90]}\n\"gr\\nid\": 1\n",
+                                             dir + "sweeps/x.yaml", false);
+                            }),
+                            std::function<void()>([&] {
+                              ParseHuntText("base: ../revisit.yaml\nstrategies: [kf]\nspace:\n  \"no\\nkey\": {min: 0, max: 1}\n",
+                                            dir + "hunts/x.yaml", false);
+                            })}) {
+    try {
+      parse();
+      ADD_FAILURE() << "an unknown key parsed";  // (each lambda throws)
+    } catch (const ScenarioError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+      EXPECT_NE(what.find("\\n"), std::string::npos) << what;
+      EXPECT_NE(what.find("x.yaml"), std::string::npos) << what;
+    }
+  }
+  EXPECT_EQ(OneLine(std::string("a\tb\rc\x7f\0", 7)), "a\\tb\\rc\\x7f\\x00") << "a NUL, as the fuzzer's hunt file had";
 }
 
 TEST(ScenarioYaml, WrongTypeNamesFileKeyAndLine) {

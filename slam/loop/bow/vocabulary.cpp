@@ -63,12 +63,6 @@ Vocabulary::Vocabulary(int k, int levels, Weighting weighting, Scoring scoring, 
   }
 }
 
-uint32_t Vocabulary::WordOf(const Descriptor& d, int level, uint32_t* node_at_level) const {
-  uint32_t word = 0;
-  WordsOf(&d, 1, level, &word, node_at_level);
-  return word;
-}
-
 // Cloned for CPUs with POPCNT (every x86-64 since 2008): Debian builds for the x86-64 baseline,
 // where __builtin_popcountll is a library call; the loader picks the clone at start-up.
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -110,6 +104,13 @@ void Vocabulary::WordsOf(const Descriptor* d, size_t n, int level, uint32_t* wor
       if (nodes_at_level) nodes_at_level[begin + i] = at_level[i];
     }
   }
+}
+
+// After WordsOf: clang allows no use of a multiversioned function before its definition.
+uint32_t Vocabulary::WordOf(const Descriptor& d, int level, uint32_t* node_at_level) const {
+  uint32_t word = 0;
+  WordsOf(&d, 1, level, &word, node_at_level);
+  return word;
 }
 
 BowVector Vocabulary::Transform(const std::vector<Descriptor>& features, FeatureVector* direct, int direct_level) const {

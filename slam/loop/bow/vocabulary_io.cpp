@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -113,8 +114,9 @@ VocabularyNode ParseNodeLine(const std::string& path, size_t line_no, const char
     bytes[i] = static_cast<uint8_t>(b);
   }
   node.descriptor = FromBytes(bytes);
-  if (!ParseNumber(tok[kTokens - 1], tok_end[kTokens - 1], &node.weight) || !(node.weight >= 0.0f))
-    Fail(path, at + "weight must be a number >= 0");
+  if (!ParseNumber(tok[kTokens - 1], tok_end[kTokens - 1], &node.weight) || !(node.weight >= 0.0f) ||
+      !std::isfinite(node.weight))
+    Fail(path, at + "weight must be a finite number >= 0");
   return node;
 }
 
@@ -151,6 +153,8 @@ Vocabulary LoadBinaryVocabulary(const std::string& path) {
   for (uint64_t i = 1; i <= count; ++i, r += kRecordBytes) {
     nodes[i].parent = Get<uint32_t>(r);
     nodes[i].weight = Get<float>(r + 4);
+    if (!(nodes[i].weight >= 0.0f) || !std::isfinite(nodes[i].weight))  // as the text reader
+      Fail(path, "node " + std::to_string(i) + ": weight " + std::to_string(nodes[i].weight) + " is not a number >= 0");
     nodes[i].is_leaf = r[8] != 0;
     nodes[i].descriptor = FromBytes(reinterpret_cast<const uint8_t*>(r + 12));
   }

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "slam/loop/bow/trainer.h"
 #include "slam/loop/bow/vocabulary_io.h"
@@ -110,7 +112,20 @@ TEST_F(VocabularyIo, CorruptFilesAreOneClearErrorNamingTheFile) {
   std::string short_line = text;  // the first node line loses its weight
   const size_t eol = short_line.find('\n', short_line.find('\n') + 1);
   short_line.erase(short_line.rfind(' ', eol), eol - short_line.rfind(' ', eol));
+  // Found by tools/fuzz (fuzz_vocabulary): the binary reader took any weight (the text reader
+  // refused negative ones but not an infinite one). The first node's weight sits after the
+  // 36-byte header and its parent index.
+  std::string negative = binary, nan_weight = binary, inf_text = text;
+  const float minus = -1.75f, nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(&negative[36 + 4], &minus, sizeof(minus));
+  std::memcpy(&nan_weight[36 + 4], &nan, sizeof(nan));
+  const size_t line2_end = inf_text.find('\n', inf_text.find('\n') + 1);
+  const size_t weight_at = inf_text.rfind(' ', line2_end) + 1;
+  inf_text.replace(weight_at, line2_end - weight_at, "inf");
   const std::vector<Case> cases{
+      {"negative.bin", negative, "node 1: weight -1.750000 is not a number >= 0"},
+      {"nan.bin", nan_weight, "node 1: weight"},
+      {"inf.txt", inf_text, "line 2: weight must be a finite number >= 0"},
       {"magic.bin", bad_magic, "wrong magic"},
       {"truncated.bin", binary.substr(0, binary.size() / 2), "truncated"},
       {"header.bin", binary.substr(0, 20), "truncated"},
