@@ -95,7 +95,9 @@ std::vector<GroundTruthPose> ReadGroundTruth(const std::string& path) {
     CsvRequireFields(path, row, 8);
     GroundTruthPose g;
     g.t_ns = CsvInt64(path, row, 0);
-    g.T_world_body.translation() << CsvDouble(path, row, 1), CsvDouble(path, row, 2), CsvDouble(path, row, 3);
+    // Each read may throw: not inside an Eigen comma initializer, whose destructor asserts that
+    // it got every coefficient (an abort instead of the error in builds with assertions).
+    for (int i = 0; i < 3; ++i) g.T_world_body.translation()[i] = CsvDouble(path, row, 1 + i);
     const Eigen::Quaterniond q(CsvDouble(path, row, 4), CsvDouble(path, row, 5), CsvDouble(path, row, 6),
                                CsvDouble(path, row, 7));
     if (std::abs(q.norm() - 1.0) > 1e-3) {

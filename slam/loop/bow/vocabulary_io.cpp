@@ -139,6 +139,9 @@ Vocabulary LoadBinaryVocabulary(const std::string& path) {
   const int k = static_cast<int>(Get<uint32_t>(p + 4)), levels = static_cast<int>(Get<uint32_t>(p + 8));
   const int weighting = static_cast<int>(Get<uint32_t>(p + 12)), scoring = static_cast<int>(Get<uint32_t>(p + 16));
   const uint64_t count = Get<uint64_t>(p + 20);
+  // Before MaxNodes, which loops L times: a header claiming L = 2^31 spun for seconds (tools/fuzz).
+  if (levels > 32 || levels < 1 || k < 2)
+    Fail(path, "k = " + std::to_string(k) + ", L = " + std::to_string(levels) + ": k must be >= 2 and L in [1, 32]");
   if (static_cast<double>(count) > MaxNodes(k, levels))
     Fail(path, "node count " + std::to_string(count) + " does not fit k = " + std::to_string(k) + ", L = " +
                    std::to_string(levels));
@@ -198,7 +201,9 @@ Vocabulary LoadTextVocabulary(const std::string& path) {
     Fail(path, "line 1: expected the DBoW2 header 'k L scoring weighting'");
   if (k < 2 || levels < 1 || levels > 32) Fail(path, "line 1: k must be >= 2 and L in [1, 32]");
   std::vector<VocabularyNode> nodes(1);
-  nodes.reserve(static_cast<size_t>(std::min(MaxNodes(k, levels), 2e7)) + 1);
+  // A node line is 35 numbers, at least 70 bytes: no more nodes than that fit in the file (a
+  // ten-byte file claiming k = 10, L = 9 must not reserve a gigabyte).
+  nodes.reserve(static_cast<size_t>(std::min(MaxNodes(k, levels), static_cast<double>(bytes.size() / 70))) + 1);
   size_t line_no = 1;
   for (p = eol < end ? eol + 1 : end; p < end; p = eol < end ? eol + 1 : end) {
     eol = std::find(p, end, '\n');

@@ -132,6 +132,17 @@ TEST(EurocReader, MalformedCsvNamesFileLineAndColumn) {
   EXPECT_NE(short_row.find("imu0/data.csv:2: expected at least 7 fields, got 5"), std::string::npos) << short_row;
 }
 
+// Found by tools/fuzz (fuzz_euroc_dataset, tests/fuzz/found/): a ground-truth position that is
+// not a number threw inside an Eigen comma initializer, whose destructor then aborted in a build
+// with assertions (the fuzz build) instead of the error below reaching the user. Release builds
+// compile the assertion out, so here the message is what is checked; the fuzz input keeps the abort.
+TEST(EurocReader, AGroundTruthPositionThatIsNoNumberNamesFileLineAndColumn) {
+  const fs::path root = MakeTree("bad_gt");
+  Write(root / "mav0/state_groundtruth_estimate0/data.csv", "#t,x,y,z,qw,qx,qy,qz\n1403636579763555584,0,y,0,1,0,0,0\n");
+  const std::string e = ErrorOf(root);
+  EXPECT_NE(e.find("state_groundtruth_estimate0/data.csv:2: column 3: 'y' is not a number"), std::string::npos) << e;
+}
+
 TEST(EurocReader, MissingFilesAreNamed) {
   const fs::path root = MakeTree("missing");
   fs::remove(root / "mav0/cam1/data.csv");

@@ -122,7 +122,11 @@ TEST_F(VocabularyIo, CorruptFilesAreOneClearErrorNamingTheFile) {
   const size_t line2_end = inf_text.find('\n', inf_text.find('\n') + 1);
   const size_t weight_at = inf_text.rfind(' ', line2_end) + 1;
   inf_text.replace(weight_at, line2_end - weight_at, "inf");
+  std::string deep = binary;  // L = 40; at L = 2^31 - 1 (tests/fuzz/found/) the loader spun for minutes
+  const uint32_t levels = 40;
+  std::memcpy(&deep[8 + 8], &levels, sizeof(levels));
   const std::vector<Case> cases{
+      {"deep.bin", deep, "k = 6, L = 40: k must be >= 2 and L in [1, 32]"},
       {"negative.bin", negative, "node 1: weight -1.750000 is not a number >= 0"},
       {"nan.bin", nan_weight, "node 1: weight"},
       {"inf.txt", inf_text, "line 2: weight must be a finite number >= 0"},
