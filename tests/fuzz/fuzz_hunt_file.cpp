@@ -8,13 +8,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   static const std::string kFile = REGOLITH_SOURCE_DIR "/scenarios/hunts/fuzz_input.yaml";
-  const std::string text(reinterpret_cast<const char*>(data), size);
-  for (bool quick : {false, true}) {
-    try {
-      regolith::scenarios::ParseHuntText(text, kFile, quick);
-    } catch (const std::exception& e) {
-      regolith::fuzz::CheckNamesFile(e, kFile);
-    }
-  }
+  regolith::fuzz::ReadBothForms(data, size, kFile, regolith::scenarios::ParseHuntText);
   return 0;
 }

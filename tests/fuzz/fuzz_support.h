@@ -56,6 +56,19 @@ inline void CheckPose(const Eigen::Isometry3d& T, const std::string& what) {
     Broken("a rotation read is orthonormal", what);
 }
 
+/// A file reader with a quick form (sweep and hunt files): both forms of `data` read as `file`.
+template <class Parse>
+void ReadBothForms(const uint8_t* data, size_t size, const std::string& file, Parse parse) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  for (bool quick : {false, true}) {
+    try {
+      parse(text, file, quick);
+    } catch (const std::exception& e) {
+      CheckNamesFile(e, file);
+    }
+  }
+}
+
 /// Seeds a target makes itself (its input format needs a selector byte or a built file): when
 /// the environment names REGOLITH_FUZZ_SEEDS=DIR, LLVMFuzzerInitialize writes them there with
 /// WriteSeed and exits (tools/fuzz adds the shipped files to the corpus itself).
