@@ -1,7 +1,7 @@
 #pragma once
 // Rendered frames kept on disk and reused by later runs that render the same frames (issue 32):
-// the points of a sun sweep share their whole first pass, a heading sweep the drive up to the
-// revisit. A frame's key is a hash of everything that determines its images: the static inputs (the scenario without name, lighting, path, IMU, SLAM and
+// the points of a sun sweep share their whole first pass (a heading sweep's points share nothing
+// yet: a drive's spline depends on the whole drive, docs/speed.md). A frame's key is a hash of everything that determines its images: the static inputs (the scenario without name, lighting, path, IMU, SLAM and
 // CI sections: terrain, rig, render, sensors, faults, seeds), the frame index (noise streams), the
 // frame's lighting, the auto-exposure state (the only state the camera carries from frame to
 // frame) and the exact body poses over the exposure. Any input that differs changes the key, so

@@ -65,11 +65,8 @@ void BasisDerivatives(int span, double u, const std::vector<double>& knots,
 template <int Dim>
 QuinticBSpline<Dim>::QuinticBSpline(double length, int intervals, const std::function<Vector(double)>& f,
                                     const SplineOptions& options)
-    : length_(length),
-      knot_step_(options.knot_step > 0.0 ? options.knot_step : length / intervals),
-      intervals_(intervals) {
+    : length_(length), knot_step_(length / intervals), intervals_(intervals) {
   assert(length > 0.0 && intervals >= 1);
-  assert(options.knot_step <= 0.0 || (intervals - 1) * knot_step_ < length);
   // Clamped knot vector: p+1 zeros, the interior knots, p+1 copies of the length.
   knots_.assign(kP, 0.0);
   for (int j = 0; j <= intervals; ++j) knots_.push_back(j == intervals ? length : j * knot_step_);
@@ -88,14 +85,12 @@ QuinticBSpline<Dim>::QuinticBSpline(double length, int intervals, const std::fun
     // A clamped spline leaves its ends along P1 − P0; with P1 = f(ξ1) that is a chord, not the
     // tangent. Use the end derivatives (one-sided second-order differences) instead; linear f is
     // still reproduced exactly.
-    // ξ1 − ξ0 and ξn − ξn−1: a fifth of the first and of the last knot interval.
-    const double first = knots_[kP + 1] / kP, last = (length - knots_[kP + intervals - 1]) / kP;
-    const double step = 1e-3 * std::min(knot_step_, length);
+    const double step = 1e-3 * knot_step_, greville1 = knot_step_ / kP;
     const Vector slope0 = (-3.0 * samples[0] + 4.0 * f(step) - f(2.0 * step)) / (2.0 * step);
     const Vector slope1 =
         (3.0 * samples[count - 1] - 4.0 * f(length - step) + f(length - 2.0 * step)) / (2.0 * step);
-    control_[1] = control_[0] + first * slope0;
-    control_[count - 2] = control_[count - 1] - last * slope1;
+    control_[1] = control_[0] + greville1 * slope0;
+    control_[count - 2] = control_[count - 1] - greville1 * slope1;
   }
 }
 

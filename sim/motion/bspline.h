@@ -15,12 +15,6 @@ using Vector6d = Eigen::Matrix<double, 6, 1>;
 struct SplineOptions {
   /// Set the end derivatives to f's (else the ends leave along a chord to f(ξ1)).
   bool exact_end_slopes = false;
-  /// > 0: knots at this fixed spacing from 0, the last interval ending at the length (within
-  /// [0.5, 1.5) of the spacing when `intervals` is round(length / knot_step)). The spline on
-  /// [0, u] then depends on f on [0, u + 5 knots] only, not on the length: two drives that
-  /// agree up to a point agree bit for bit up to five knots before it (a sweep's points share
-  /// the frames of their common start, scenarios/frame_cache.h). 0: uniform, length / intervals.
-  double knot_step = 0.0;
 };
 
 template <int Dim>
@@ -28,8 +22,7 @@ class QuinticBSpline {
  public:
   using Vector = Eigen::Matrix<double, Dim, 1>;
   static constexpr int kDegree = 5;
-  /// Approximates f over [0, length] with `intervals` knot intervals (length > 0), equal unless
-  /// options.knot_step is set.
+  /// Approximates f over [0, length] with `intervals` equal knot intervals (length > 0).
   QuinticBSpline(double length, int intervals, const std::function<Vector(double)>& f,
                  const SplineOptions& options = {});
   /// Value and first to third derivative with respect to the parameter (null = not wanted);

@@ -76,12 +76,9 @@ Phase MakeDrive(const motion::Step& step, const PathConfig& config,
     const Eigen::Vector2d xy = step.pieces[k].PointAt(local);
     return Eigen::Vector3d(xy.x(), xy.y(), step.pieces[k].HeadingAt(local));
   };
-  // Knots at smoothing_m from the drive's start, not length / n: a drive's shape up to a point
-  // does not depend on how it goes on, so sweep points that fork late share their early frames.
-  const int intervals = std::max(1, static_cast<int>(std::lround(length / config.smoothing_m)));
+  const int intervals = std::max(1, static_cast<int>(std::ceil(length / config.smoothing_m)));
   motion::SplineOptions path_options;
   path_options.exact_end_slopes = true;  // the yaw at both ends is the planned heading
-  path_options.knot_step = config.smoothing_m;
   phase.path.emplace(length, intervals, planned, path_options);
   // The ground is sampled under the smoothed path with its actual yaw. Its plane is kept as
   // height at a fixed point plus gradient, both constant on a plane, so the smoothing is exact there.
@@ -94,9 +91,7 @@ Phase MakeDrive(const motion::Step& step, const PathConfig& config,
     plane[0] -= plane.tail<2>().dot(g.head<2>() - phase.position);
     return plane;
   };
-  motion::SplineOptions ground_options;
-  ground_options.knot_step = config.smoothing_m;
-  phase.ground.emplace(length, intervals, on_ground, ground_options);
+  phase.ground.emplace(length, intervals, on_ground);
   return phase;
 }
 

@@ -1,15 +1,13 @@
 // Issue 34 end to end through the CLI: a short quick hunt (budget 2) finds a KF failure, shrinks
 // it, and writes failures/<id>/scenario.yaml that `regolith run` alone exits 2 on; a re-run
 // resumes without running anything; --emit-jobs hands out only the points not yet run; the
-// points share the drive before the revisit through the frame cache.
+// points are given the hunt's frame cache.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <sstream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "tests/scenarios/cli_shell.h"
 
@@ -48,12 +46,12 @@ TEST(HuntCli, ShortQuickHuntShrinksAFailureThatRegolithRunReproducesWithExit2) {
   EXPECT_NE(md.find("| `path.revisit.heading_delta_deg` | kf |"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(out / "boundary.csv"));
   EXPECT_TRUE(fs::exists(out / "boundary_heading_delta_deg.png")) << "tools/plot_hunt.py drew the boundary";
-  int hits = 0;
-  for (const auto& point : fs::directory_iterator(out / "points")) {
-    if (!fs::exists(point.path() / "report.json")) continue;
-    hits += nlohmann::json::parse(ReadFile(point.path() / "report.json"))["timings"].value("frame_cache_hits", 0);
-  }
-  EXPECT_GT(hits, 0) << "later points read the drive before the revisit from OUT/frame_cache";
+  // The points ran with OUT/frame_cache (a heading hunt's points share no frame: docs/speed.md),
+  // which is removed once the hunt is complete.
+  int with_cache = 0;
+  for (const auto& point : fs::directory_iterator(out / "points"))
+    with_cache += ReadFile(point.path() / "log.txt").find("frame cache " + (out / "frame_cache").string()) != std::string::npos;
+  EXPECT_GT(with_cache, 0) << "the points are given the hunt's frame cache";
   EXPECT_FALSE(fs::exists(out / "frame_cache")) << "removed once the hunt is complete";
 
   const Result replay = Shell("timeout 1200 " + Cli() + " run " + (failure / "scenario.yaml").string() + " --out " +

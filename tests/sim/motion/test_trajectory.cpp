@@ -327,48 +327,5 @@ TEST(Trajectory, RevisitWithACrossAngleCrossesTheOriginalAtItsMidpoint) {
              (pivot + 4.0 * direction)).norm(), 1e-9) << "ends 4 m past the crossing";
 }
 
-/// The revisit scenario's path (scenarios/revisit.yaml, quick form): a traverse, a detour back
-/// behind its start and the traverse again, crossing the first at `cross_angle_deg`.
-PathConfig RevisitPath(double cross_angle_deg) {
-  PathConfig config;
-  config.start = {-2.0, 0.0};
-  config.speed_mps = 0.4;
-  config.max_yaw_rate_rps = 45.0 * M_PI / 180.0;
-  PathSegment line = Segment(Kind::kLine);
-  line.to = {2.0, 0.0};
-  PathSegment detour = Segment(Kind::kWaypoints);
-  detour.waypoints = {{3.0, 0.0}, {3.0, 2.0}, {-3.0, 2.0}, {-3.0, 0.0}};
-  PathSegment revisit = Segment(Kind::kRevisit);
-  revisit.revisit_segment = 0;
-  revisit.cross_angle_rad = cross_angle_deg * M_PI / 180.0;
-  config.segments = {line, detour, revisit};
-  return config;
-}
-
-// Sweep and hunt points that change only the revisit share the drive before it through the frame
-// cache (scenarios/frame_cache.h), which keys frames by their exact poses. So the drive up to a
-// little before the revisit must not depend on the revisit at all, to the last bit: the path
-// spline's knots lie at fixed spacing from the start (bspline.h), not at length / n.
-TEST(Trajectory, PathsThatDifferOnlyInTheRevisitAgreeBitForBitBeforeIt) {
-  const terrain::Heightfield ground = motion_test::MakeGround(motion_test::Undulating);
-  const Trajectory a(RevisitPath(0.0), ground), c(RevisitPath(66.8), ground);
-  // The detour ends at (-3, 0); its length: 1 + 2 + 6 + 2 m after the 4 m traverse, at 0.4 m/s.
-  const int64_t fork_ns = static_cast<int64_t>((4.0 + 11.0) / 0.4 * 1e9) - 5000 * kMs;
-  int64_t first_difference_ns = -1;
-  for (int64_t t = 0; t < a.duration_ns() && t < c.duration_ns(); t += 20 * kMs) {
-    const BodyState sa = a.At(t), sc = c.At(t);
-    const bool same = sa.T_world_body.matrix() == sc.T_world_body.matrix() && sa.v_world == sc.v_world &&
-                      sa.a_world == sc.a_world && sa.omega_body == sc.omega_body && sa.alpha_body == sc.alpha_body;
-    if (!same) {
-      first_difference_ns = t;
-      break;
-    }
-  }
-  std::cout << "[ measured ] revisit at 0 and 66.8 deg: first differing state at " << 1e-9 * first_difference_ns
-            << " s (the detour ends about " << 1e-9 * fork_ns + 5.0 << " s in)\n";
-  ASSERT_GT(first_difference_ns, 0) << "the revisits differ, so the trajectories must too";
-  EXPECT_GT(first_difference_ns, fork_ns) << "the drive differs long before the revisit";
-}
-
 }  // namespace
 }  // namespace regolith::sim
