@@ -1,7 +1,14 @@
 #include "tools/regolith/run_support.h"
 
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <array>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <set>
@@ -13,17 +20,47 @@
 namespace regolith::tools {
 namespace {
 
-// stdout of a shell command and its exit status.
-std::string Capture(const std::string& command, int* status) {
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) {
-    *status = -1;
-    return out;
+// stdout and stderr of `argv` (run without a shell) and its exit status. The child dies with
+// this process (PR_SET_PDEATHSIG): a `regolith run` killed by its sweep leaves no plotting
+// script writing figures into a point folder that the re-run redoes (the sweep's kill test).
+std::string Capture(const std::vector<std::string>& argv, int* status) {
+  *status = -1;
+  int fd[2];
+  if (pipe(fd) != 0) return "";
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fd[0]);
+    close(fd[1]);
+    return "";
   }
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(128 + SIGKILL);
+    dup2(fd[1], 1);
+    dup2(fd[1], 2);
+    close(fd[0]);
+    close(fd[1]);
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    std::fprintf(stderr, "cannot start %s: %s\n", args[0], std::strerror(errno));
+    _exit(127);
+  }
+  close(fd[1]);
+  std::string out;
   std::array<char, 256> buf{};
-  while (fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-  *status = pclose(pipe);
+  for (ssize_t n; (n = read(fd[0], buf.data(), buf.size())) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    out.append(buf.data(), static_cast<size_t>(n));
+  }
+  close(fd[0]);
+  int wstatus = 0;
+  while (waitpid(pid, &wstatus, 0) < 0 && errno == EINTR) {
+  }
+  *status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + (WIFSIGNALED(wstatus) ? WTERMSIG(wstatus) : 0);
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   return out;
 }
@@ -67,7 +104,7 @@ bool RunPythonPlot(const std::string& script_name, const std::string& argument) 
   int status = 0;
   // Debian's interpreter first: python3-matplotlib belongs to it, not to a user's pyenv/venv.
   const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string log = Capture(python + " " + Quoted(script) + " " + Quoted(argument) + " 2>&1", &status);
+  const std::string log = Capture({python, script, argument}, &status);
   if (status != 0) {
     std::fprintf(stderr, "regolith: no figures: %s failed: %s\n", script.c_str(), log.c_str());
     return false;
