@@ -40,6 +40,7 @@ pid_t Start(const PointJob& job, const std::string& log) {
   if (pid != 0) return pid;
   setpgid(0, 0);  // its own group: a timeout kills the point's children too
   // Its own group also means a signal to the sweep's group does not reach it: tie it to the sweep.
+  // (The signal comes when the forking thread ends: RunPoints runs on the command's main thread.)
   prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (getppid() != parent) _exit(128 + SIGKILL);  // the sweep died before the line above
   const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

@@ -23,6 +23,7 @@ namespace {
 // stdout and stderr of `argv` (run without a shell) and its exit status. The child dies with
 // this process (PR_SET_PDEATHSIG): a `regolith run` killed by its sweep leaves no plotting
 // script writing figures into a point folder that the re-run redoes (the sweep's kill test).
+// The signal comes when the forking thread ends: call it from the command's main thread.
 std::string Capture(const std::vector<std::string>& argv, int* status) {
   *status = -1;
   int fd[2];
