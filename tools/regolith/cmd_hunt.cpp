@@ -134,7 +134,7 @@ class ProcessEvaluator {
   const scenarios::HuntSpec& spec_;
   const HuntArgs& args_;
   std::string exe_;
-  std::string frame_cache_;  ///< shared by the points: the drive up to the revisit is rendered once
+  std::string frame_cache_;  ///< shared by the points: frames two points render alike are rendered once
 };
 
 int Hunt(const HuntArgs& args) {
@@ -200,8 +200,8 @@ const CommandRegistrar kHunt{
       sub.add_option("--timeout-s", args->timeout_s, "Wall-time limit per point, overrides the file's timeout_s [s]")
           ->check(IntegerIn(1, 7 * 24 * 3600));
       sub.add_flag("--no-frame-cache", args->no_frame_cache,
-                   "Render every point's frames itself (default: points share OUT/frame_cache, so the drive "
-                   "before the revisit is rendered once)");
+                   "Render every point's frames itself (default: points share OUT/frame_cache, so frames two "
+                   "points render alike, e.g. a first pass before a lighting change, are rendered once)");
       sub.add_flag("--keep-frame-cache", args->keep_frame_cache, "Keep OUT/frame_cache when the hunt is complete");
       sub.add_option("--max-skipped-frames", args->max_skipped_frames,
                      "More frames without an odometry estimate count as a tracking loss")

@@ -8,7 +8,6 @@
 #include <array>
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <set>
@@ -26,6 +25,12 @@ namespace {
 // The signal comes when the forking thread ends: call it from the command's main thread.
 std::string Capture(const std::vector<std::string>& argv, int* status) {
   *status = -1;
+  // Everything the child needs is made before fork: this process runs threads, so the child may
+  // only make async-signal-safe calls (no malloc, no stdio) until exec.
+  std::vector<char*> args;
+  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  static const char kCannotStart[] = "cannot start the plotting script's interpreter\n";
   int fd[2];
   if (pipe(fd) != 0) return "";
   const pid_t parent = getpid();
@@ -42,11 +47,8 @@ std::string Capture(const std::vector<std::string>& argv, int* status) {
     dup2(fd[1], 2);
     close(fd[0]);
     close(fd[1]);
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
     execvp(args[0], args.data());
-    std::fprintf(stderr, "cannot start %s: %s\n", args[0], std::strerror(errno));
+    [[maybe_unused]] const ssize_t written = write(2, kCannotStart, sizeof(kCannotStart) - 1);
     _exit(127);
   }
   close(fd[1]);
